@@ -48,5 +48,6 @@ pub mod model;
 pub mod report;
 pub mod samples;
 pub mod sim;
+pub mod sizing;
 pub mod source;
 pub mod spatial;
