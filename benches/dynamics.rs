@@ -2,8 +2,9 @@
 //! and MuJoCo: the same 1000 pseudo-random states (splitmix64, seed 42; q in ±π rad or ±0.5 m,
 //! q̇ in ±2, q̈ in ±5, τ in ±10), cycled through; 7 repetitions of 10⁶ calls, repetitions
 //! interleaved across algorithms; median ns per call (wall clock). Then the cost growth with
-//! the number of modules (2 to 64). Prints one `modyn/MODEL/ALGORITHM ns_per_call` line each,
-//! the anchors' format, and writes them to `target/modyn-bench/dynamics.txt`.
+//! the number of modules (2 to 64), and inverse dynamics along a 1000-sample task. Prints one
+//! `modyn/MODEL/ALGORITHM ns_per_call` line each, the anchors' format, and writes them to
+//! `target/modyn-bench/dynamics.txt`.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -12,6 +13,7 @@ use modyn::dynamics::chain::{
     CoriolisWorkspace, Workspace, bias, coriolis_matrix, crba, forward, gravity, kinetic_energy, potential_energy, rnea,
 };
 use modyn::model::{Chain, JointKind, Model};
+use modyn::sim::inverse::{TaskForces, inverse};
 
 /// The anchors' splitmix64 stream, uniform in [−1, 1).
 struct Rng(u64);
@@ -144,6 +146,39 @@ fn algorithms<'a>(chain: &'a Chain, s: &'a Samples, only_scaling: bool) -> Vec<A
     out
 }
 
+/// Inverse dynamics of `models/trttr-demining.toml` along `tasks/trttr-demining.toml` at 1000
+/// evenly spaced times: the fast sampled path ([`TaskForces`]) and the full analysis
+/// ([`inverse`]: totals integrated exactly, peaks refined, energy audit), ns per 1000-sample run.
+fn along_task(root: &std::path::Path, reps: usize, calls: usize) -> Vec<String> {
+    let (Model::Chain(chain), _) = modyn::model::load(&root.join("models/trttr-demining.toml")).expect("shipped model")
+    else {
+        panic!("trttr-demining is a chain model");
+    };
+    let task = modyn::sim::task::load(&root.join("tasks/trttr-demining.toml"), &chain).expect("shipped task");
+    let times: Vec<f64> = (0..1000).map(|k| task.duration_s * k as f64 / 999.0).collect();
+    let mut tau = vec![0.0; times.len() * chain.dof()];
+    let mut fast = TaskForces::new(&chain, &task).expect("task fits");
+    let dt = task.duration_s / 999.0;
+    let mut algs: Vec<Algorithm> = vec![
+        (
+            "inverse_along_task_1000_samples",
+            Box::new(|_| {
+                fast.forces(black_box(&times), &mut tau);
+                black_box(&tau);
+            }),
+        ),
+        (
+            "inverse_analysis_1000_samples",
+            Box::new(|_| {
+                black_box(inverse(&chain, &task, dt).expect("runs"));
+            }),
+        ),
+    ];
+    let names: Vec<&str> = algs.iter().map(|a| a.0).collect();
+    let ns = time(&mut algs, reps, calls);
+    names.iter().zip(ns).map(|(alg, ns)| format!("modyn/trttr-demining/{alg} {ns:.1}")).collect()
+}
+
 fn main() {
     // `cargo test --benches` runs this without `--bench`: a smoke test only
     let quick = !std::env::args().any(|a| a == "--bench");
@@ -173,6 +208,7 @@ fn main() {
             lines.push(format!("modyn/serial-{n}/{alg} {ns:.1}"));
         }
     }
+    lines.extend(along_task(root, reps, if quick { 2 } else { 400 }));
     let text = lines.join("\n") + "\n";
     print!("{text}");
     if !quick {

@@ -8,7 +8,7 @@ use std::process::{Command, Output};
 use modyn::dynamics::chain::{Workspace, rnea};
 use modyn::model::Chain;
 use modyn::model::file::builtin;
-use modyn::sim::inverse::{InverseError, InverseRun, inverse};
+use modyn::sim::inverse::{InverseError, InverseRun, TaskForces, inverse};
 use modyn::sim::task::{self, Task};
 use modyn::source::SourceFile;
 
@@ -257,6 +257,15 @@ fn the_samples_are_rnea_at_the_tasks_state() {
             assert!(m.summary.peak_abs_force >= tau[i].abs() && m.summary.peak_abs_speed >= qd[i].abs());
         }
     }
+    // the fast path gives the same numbers, bit for bit (the same two computations)
+    let mut fast = TaskForces::new(&c, &t).unwrap();
+    let mut tau = vec![0.0; r.t_s.len() * 5];
+    fast.forces(&r.t_s, &mut tau);
+    for (k, row) in tau.chunks_exact(5).enumerate() {
+        for (i, m) in r.modules.iter().enumerate() {
+            assert_eq!(row[i], m.force[k]);
+        }
+    }
     // every module ends where its motion goes, at rest
     for (m, motion) in r.modules.iter().zip(&t.motions) {
         assert_eq!(*m.position.last().unwrap(), motion.to);
@@ -313,6 +322,7 @@ fn bad_spacing_and_a_task_for_another_chain_are_refused() {
     assert!(matches!(inverse(&c, &t, 1e-9), Err(InverseError::TooManySamples { .. })));
     let err = inverse(&chain("pendulum.toml"), &t, 0.01).unwrap_err();
     assert!(matches!(err, InverseError::WrongChain { .. }), "{err}");
+    assert!(matches!(TaskForces::new(&chain("pendulum.toml"), &t), Err(InverseError::WrongChain { .. })));
 }
 
 /// Each bad task file is refused with one message naming file, line, key, value, expectation.

@@ -414,9 +414,8 @@ fn sample_times(duration: f64, dt: f64) -> Result<Vec<f64>, InverseError> {
     Ok(times)
 }
 
-/// Inverse dynamics of `chain` along `task`, sampled every `sample_dt_s` (see the module
-/// documentation for what is computed and how accurately).
-pub fn inverse(chain: &Chain, task: &Task, sample_dt_s: f64) -> Result<InverseRun, InverseError> {
+/// Refuses a task that was loaded for another chain.
+fn check_task_fits(chain: &Chain, task: &Task) -> Result<(), InverseError> {
     let names = chain.coordinate_names();
     if task.modules.len() != names.len() || task.modules.iter().zip(&names).any(|(a, b)| a != b) {
         return Err(InverseError::WrongChain {
@@ -426,6 +425,50 @@ pub fn inverse(chain: &Chain, task: &Task, sample_dt_s: f64) -> Result<InverseRu
             chain_modules: names.iter().map(|s| s.to_string()).collect(),
         });
     }
+    Ok(())
+}
+
+/// The fast path for many evaluations along a task (design search, duty cycles, benchmarks):
+/// τ at given times — one closed-form task state and one RNEA per time, no totals, no
+/// allocation per call. [`inverse`] is the full analysis (totals integrated exactly, peaks
+/// refined, energy audit) and costs several evaluations per sample.
+pub struct TaskForces<'a> {
+    ev: Evaluator<'a>,
+}
+
+impl<'a> TaskForces<'a> {
+    /// Buffers for `task` on `chain`; refuses a task loaded for another chain.
+    pub fn new(chain: &Chain, task: &'a Task) -> Result<TaskForces<'a>, InverseError> {
+        check_task_fits(chain, task)?;
+        let n = chain.dof();
+        Ok(TaskForces {
+            ev: Evaluator { task, ws: Workspace::new(chain), q: vec![0.0; n], qd: vec![0.0; n], qdd: vec![0.0; n] },
+        })
+    }
+
+    /// τ(t) for each t of `times`, row after row: `tau[k n + i]` is module i's force [N] or
+    /// torque [N·m] at `times[k]` (at a time where q̈ jumps, the value just after).
+    /// Panics if `tau.len() != times.len() · n`.
+    pub fn forces(&mut self, times: &[f64], tau: &mut [f64]) {
+        let n = self.ev.q.len();
+        assert_eq!(
+            tau.len(),
+            times.len() * n,
+            "tau: expected {} values ({} times x {n} modules)",
+            times.len() * n,
+            times.len()
+        );
+        for (&t, row) in times.iter().zip(tau.chunks_exact_mut(n)) {
+            self.ev.at(t, t);
+            row.copy_from_slice(self.ev.ws.tau.as_slice());
+        }
+    }
+}
+
+/// Inverse dynamics of `chain` along `task`, sampled every `sample_dt_s` (see the module
+/// documentation for what is computed and how accurately).
+pub fn inverse(chain: &Chain, task: &Task, sample_dt_s: f64) -> Result<InverseRun, InverseError> {
+    check_task_fits(chain, task)?;
     let times = sample_times(task.duration_s, sample_dt_s)?;
     let breakpoints = task.breakpoints();
     let (n, samples) = (chain.dof(), times.len());
