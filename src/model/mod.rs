@@ -2,6 +2,7 @@
 //! the algorithms take.
 
 pub mod chain;
+pub mod drive;
 pub mod file;
 pub mod vehicle;
 
