@@ -24,6 +24,7 @@ pub fn serial_chain(n: usize) -> Chain {
                     com_m: Vector3::new(0.04, 0.01, -0.02),
                     inertia_kg_m2: Matrix3::new(0.010, 0.001, 0.0, 0.001, 0.012, 0.0005, 0.0, 0.0005, 0.008) * mass,
                 },
+                drive: None,
             }
         })
         .collect();

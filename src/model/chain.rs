@@ -8,6 +8,8 @@
 
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
+use super::drive::Drive;
+
 /// What a module's joint does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -45,6 +47,8 @@ pub struct ChainModule {
     pub placement_rotation: Rotation3<f64>,
     /// The body the joint moves.
     pub body: Body,
+    /// The transmission from its motor, if the file describes one (for drive sizing).
+    pub drive: Option<Drive>,
 }
 
 /// A validated serial chain on a fixed base. Immutable; share it freely.

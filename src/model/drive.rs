@@ -94,3 +94,38 @@ impl Default for VendorData {
     }
 }
 
+/// The transmission between a module's motor and its joint, as the model file gives it
+/// (`[modules.drive]`, docs/model-format.md).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Drive {
+    /// The motor shaft is the joint (a rotation module).
+    Direct,
+    /// A gearbox: the motor turns `ratio` times for one joint revolution (a rotation module).
+    Gearbox {
+        /// Reduction ratio i, > 0 [-].
+        ratio: f64,
+        /// Efficiency, in (0, 1] [-].
+        efficiency: f64,
+    },
+    /// A ball screw turns the motor's rotation into the joint's translation, the nut riding on
+    /// guides (seed 000's MTB SIL base module).
+    BallScrew {
+        /// Lead, ball and raceway geometry, friction, bearing efficiency.
+        geometry: ScrewGeometry,
+        /// Catalogue data for the vendor checks (what is unknown stays `None`).
+        vendor: VendorData,
+        /// Coulomb friction coefficient μ of the guides carrying the moved mass (eq 30), ≥ 0 [-].
+        guide_friction: f64,
+    },
+}
+
+impl Drive {
+    /// The name the model file gives it (`direct`, `gearbox`, `ball-screw`).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Drive::Direct => "direct",
+            Drive::Gearbox { .. } => "gearbox",
+            Drive::BallScrew { .. } => "ball-screw",
+        }
+    }
+}

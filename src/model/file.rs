@@ -10,6 +10,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::chain::{Body, Chain, ChainModule, JointKind, inertia_problem};
+use super::drive_file::{DriveFile, drive};
 use super::vehicle::{Module, Vehicle, WheelEnergy, Wheels};
 use crate::source::{InputError, LoadError, SourceFile};
 
@@ -198,6 +199,7 @@ struct ChainModuleFile {
     com_m: Spanned<Vec<Spanned<f64>>>,
     inertia_kg_m2: Spanned<Vec<Spanned<f64>>>,
     inertia_products_kg_m2: Option<Spanned<Vec<Spanned<f64>>>>,
+    drive: Option<DriveFile>,
 }
 
 /// An axis shorter than this is refused (it has no direction to normalise).
@@ -321,6 +323,7 @@ fn chain(source: &SourceFile) -> Result<(Chain, Vec<Warning>), InputError> {
                 ));
             }
         }
+        let drive = m.drive.as_ref().map(|d| drive(source, &format!("modules[{i}]"), m.kind, d)).transpose()?;
         modules.push(ChainModule {
             name: name.clone(),
             kind: m.kind,
@@ -328,6 +331,7 @@ fn chain(source: &SourceFile) -> Result<(Chain, Vec<Warning>), InputError> {
             placement_m,
             placement_rotation,
             body: Body { mass_kg, com_m, inertia_kg_m2: inertia },
+            drive,
         });
     }
     let mut warnings = Vec::new();

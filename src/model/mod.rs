@@ -3,6 +3,7 @@
 
 pub mod chain;
 pub mod drive;
+mod drive_file;
 pub mod file;
 pub mod vehicle;
 

@@ -27,9 +27,7 @@
 
 use std::f64::consts::PI;
 
-pub use crate::model::drive::{
-    EndFixity, STEEL_DENSITY_KG_M3, STEEL_YOUNGS_MODULUS_PA, ScrewGeometry, VendorData,
-};
+pub use crate::model::drive::{EndFixity, STEEL_DENSITY_KG_M3, STEEL_YOUNGS_MODULUS_PA, ScrewGeometry, VendorData};
 
 /// Permissible fraction of the critical (whirl) speed: 80 % (THK eq 7, HSK, MISUMI,
 /// Schneeberger) [-].
