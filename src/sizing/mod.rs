@@ -10,3 +10,4 @@
 //! only in names that say so.
 
 pub mod catalogue;
+pub mod transmission;
