@@ -10,4 +10,5 @@
 //! only in names that say so.
 
 pub mod catalogue;
+pub mod duty;
 pub mod transmission;

@@ -1,0 +1,515 @@
+//! Duty-cycle figures at the motor shaft from a sampled load: peak and RMS torque, peak and mean
+//! speed, the RMS point at mean speed, reflected inertia and the mechanical energy in and out.
+//!
+//! A load is sampled as (t [s], effort [N·m | N], speed [rad/s | m/s]); the effort is what the
+//! load needs, its own inertial part (m a, J α) included — e.g. the generalized force of
+//! [`crate::sim::inverse`]. Each sample is reflected through a
+//! [`Transmission`](super::transmission::Transmission) (motoring or back-driven) to a motor
+//! sample (t, T, ω). Between samples, T(t) and ω(t) are the straight lines through them (the
+//! *linear interpolant*); every figure below is the exact value for that interpolant, with
+//! nothing sampled again:
+//!
+//! - segment [t_i, t_i+1], h = t_i+1 − t_i, ends a, b: ∫ T² dt = h (a² + a b + b²) / 3;
+//! - ∫ |ω| dt = h (|ω_i| + |ω_i+1|) / 2, or h (ω_i² + ω_i+1²) / (2 (|ω_i| + |ω_i+1|)) when ω
+//!   changes sign on the segment;
+//! - P = T ω is quadratic on a segment; it is cut where T or ω crosses zero, and Simpson's rule
+//!   (exact for quadratics) integrates each piece, whose sign then says motoring or regenerating;
+//! - a dwell of `dwell_s` at zero torque and speed closes the cycle: it lengthens the cycle
+//!   (t_cycle = span of the samples + dwell), so RMS = √(∫ T² dt / t_cycle) falls, as the
+//!   servo-sizing guides count it (THK eq. 54, Oriental Motor: dwell time is part of the cycle).
+//!
+//! Two samples at the same time are allowed: they write a jump (a trapezoid profile's torque at
+//! its corners). Where η < 1 and the power changes sign between two samples, the true reflected
+//! torque jumps (F k / η to F k η) somewhere in between; the interpolant does not, so sample at
+//! such crossings.
+//!
+//! A candidate motor's rotor adds J_M ω̇, with ω̇ = (ω_i+1 − ω_i) / h the slope of the speed
+//! interpolant on each segment ([`MotorCycle::summary_with_rotor`]).
+
+use super::catalogue::rad_s_to_rpm;
+use super::transmission::{Transmission, TransmissionError};
+
+/// One sample of the load side.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct LoadSample {
+    /// Time [s].
+    pub t_s: f64,
+    /// Force or torque the load needs, inertial part included [N | N·m].
+    pub effort: f64,
+    /// Load speed [m/s | rad/s].
+    pub speed: f64,
+}
+
+impl LoadSample {
+    /// Samples from three equally long series: times [s], efforts [N | N·m], speeds
+    /// [m/s | rad/s] (e.g. an inverse-dynamics run's `t_s`, `force`, `velocity`).
+    pub fn series(t_s: &[f64], effort: &[f64], speed: &[f64]) -> Result<Vec<LoadSample>, DutyError> {
+        if effort.len() != t_s.len() || speed.len() != t_s.len() {
+            return Err(DutyError::LengthMismatch { times: t_s.len(), efforts: effort.len(), speeds: speed.len() });
+        }
+        Ok(t_s
+            .iter()
+            .zip(effort)
+            .zip(speed)
+            .map(|((&t_s, &effort), &speed)| LoadSample { t_s, effort, speed })
+            .collect())
+    }
+}
+
+/// One sample at the motor shaft.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct MotorSample {
+    /// Time [s].
+    pub t_s: f64,
+    /// Motor torque [N·m].
+    pub torque_nm: f64,
+    /// Motor speed [rad/s].
+    pub speed_rad_s: f64,
+}
+
+/// A bad duty-cycle input.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DutyError {
+    /// Fewer than two samples.
+    #[error("a duty cycle needs at least 2 samples, got {count}")]
+    TooFewSamples {
+        /// How many there were.
+        count: usize,
+    },
+    /// The series given to [`LoadSample::series`] differ in length.
+    #[error("series of different lengths: {times} times, {efforts} efforts, {speeds} speeds")]
+    LengthMismatch {
+        /// Number of times.
+        times: usize,
+        /// Number of efforts.
+        efforts: usize,
+        /// Number of speeds.
+        speeds: usize,
+    },
+    /// A sample value is NaN or infinite.
+    #[error("sample {index}: `{field}` = {value}; expected a finite number")]
+    NonFinite {
+        /// The sample's index.
+        index: usize,
+        /// Which value.
+        field: &'static str,
+        /// The value.
+        value: f64,
+    },
+    /// Times go backwards.
+    #[error("sample {index}: t_s = {t_s} s is before the previous sample's {previous_s} s; expected times in order")]
+    TimeGoesBack {
+        /// The sample's index.
+        index: usize,
+        /// Its time [s].
+        t_s: f64,
+        /// The previous sample's time [s].
+        previous_s: f64,
+    },
+    /// All samples at one time.
+    #[error("all samples are at t = {t_s} s; expected the last sample after the first")]
+    NoDuration {
+        /// The time [s].
+        t_s: f64,
+    },
+    /// A dwell time or inertia is negative or not finite.
+    #[error("`{name}` = {value}; expected a finite value >= 0 [{unit}]")]
+    Negative {
+        /// Which parameter.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// Its unit.
+        unit: &'static str,
+    },
+    /// The transmission's parameters are invalid.
+    #[error(transparent)]
+    Transmission(#[from] TransmissionError),
+}
+
+/// A validated cycle at the motor shaft.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct MotorCycle {
+    samples: Vec<MotorSample>,
+    dwell_s: f64,
+    reflected_inertia_kg_m2: f64,
+}
+
+/// `value` if finite and ≥ 0.
+fn non_negative(name: &'static str, value: f64, unit: &'static str) -> Result<f64, DutyError> {
+    if value.is_finite() && value >= 0.0 { Ok(value) } else { Err(DutyError::Negative { name, value, unit }) }
+}
+
+/// `value` if finite.
+fn finite(index: usize, field: &'static str, value: f64) -> Result<f64, DutyError> {
+    if value.is_finite() { Ok(value) } else { Err(DutyError::NonFinite { index, field, value }) }
+}
+
+impl MotorCycle {
+    /// A cycle from motor-side samples (times in non-decreasing order, the last after the
+    /// first), the load inertia seen at the motor shaft [kg·m²] and a dwell at rest after the
+    /// last sample [s].
+    pub fn new(samples: Vec<MotorSample>, reflected_inertia_kg_m2: f64, dwell_s: f64) -> Result<Self, DutyError> {
+        if samples.len() < 2 {
+            return Err(DutyError::TooFewSamples { count: samples.len() });
+        }
+        for (index, s) in samples.iter().enumerate() {
+            finite(index, "t_s", s.t_s)?;
+            finite(index, "torque_nm", s.torque_nm)?;
+            finite(index, "speed_rad_s", s.speed_rad_s)?;
+            if index > 0 && s.t_s < samples[index - 1].t_s {
+                return Err(DutyError::TimeGoesBack { index, t_s: s.t_s, previous_s: samples[index - 1].t_s });
+            }
+        }
+        if samples[samples.len() - 1].t_s == samples[0].t_s {
+            return Err(DutyError::NoDuration { t_s: samples[0].t_s });
+        }
+        Ok(MotorCycle {
+            samples,
+            dwell_s: non_negative("dwell_s", dwell_s, "s")?,
+            reflected_inertia_kg_m2: non_negative("reflected_inertia_kg_m2", reflected_inertia_kg_m2, "kg·m²")?,
+        })
+    }
+
+    /// A cycle from load samples reflected through `transmission`, with the load's inertia
+    /// `load_inertia` [kg·m² for a rotary load | kg for a linear one] and a dwell at rest [s].
+    pub fn from_load(
+        load: &[LoadSample],
+        transmission: &Transmission,
+        load_inertia: f64,
+        dwell_s: f64,
+    ) -> Result<Self, DutyError> {
+        transmission.validate()?;
+        let load_inertia = non_negative("load_inertia", load_inertia, transmission.load_motion().inertia_unit())?;
+        let mut samples = Vec::with_capacity(load.len());
+        for (index, s) in load.iter().enumerate() {
+            let effort = finite(index, "effort", s.effort)?;
+            let speed = finite(index, "speed", s.speed)?;
+            samples.push(MotorSample {
+                t_s: s.t_s,
+                torque_nm: transmission.motor_torque_nm(effort, speed),
+                speed_rad_s: transmission.motor_speed_rad_s(speed),
+            });
+        }
+        MotorCycle::new(samples, transmission.reflected_inertia_kg_m2(load_inertia), dwell_s)
+    }
+
+    /// The motor-side samples.
+    pub fn samples(&self) -> &[MotorSample] {
+        &self.samples
+    }
+
+    /// Dwell at rest after the last sample [s].
+    pub fn dwell_s(&self) -> f64 {
+        self.dwell_s
+    }
+
+    /// Load inertia at the motor shaft [kg·m²].
+    pub fn reflected_inertia_kg_m2(&self) -> f64 {
+        self.reflected_inertia_kg_m2
+    }
+
+    /// The figures for the load alone (no rotor inertia).
+    pub fn summary(&self) -> DutySummary {
+        self.summarize(0.0)
+    }
+
+    /// The figures with a motor rotor of inertia `rotor_inertia_kg_m2` [kg·m², ≥ 0] turning
+    /// along: its torque J_M ω̇ adds to the load's on every segment.
+    pub fn summary_with_rotor(&self, rotor_inertia_kg_m2: f64) -> Result<DutySummary, DutyError> {
+        Ok(self.summarize(non_negative("rotor_inertia_kg_m2", rotor_inertia_kg_m2, "kg·m²")?))
+    }
+
+    fn summarize(&self, rotor_inertia_kg_m2: f64) -> DutySummary {
+        let s = &self.samples;
+        let mut totals = Segment::default();
+        let mut peak_torque_nm: f64 = 0.0;
+        // a sample on no segment of positive length (the middle of three at one time) still counts
+        let mut covered = vec![false; s.len()];
+        for (i, w) in s.windows(2).enumerate() {
+            let h = w[1].t_s - w[0].t_s;
+            if h == 0.0 {
+                continue;
+            }
+            // rotor torque J_M ω̇, constant on the segment
+            let c = rotor_inertia_kg_m2 * (w[1].speed_rad_s - w[0].speed_rad_s) / h;
+            let (a, b) = (w[0].torque_nm + c, w[1].torque_nm + c);
+            peak_torque_nm = peak_torque_nm.max(a.abs()).max(b.abs());
+            totals.add(&Segment::integrate(h, (a, b), (w[0].speed_rad_s, w[1].speed_rad_s)));
+            covered[i] = true;
+            covered[i + 1] = true;
+        }
+        for (sample, _) in s.iter().zip(&covered).filter(|(_, c)| !**c) {
+            peak_torque_nm = peak_torque_nm.max(sample.torque_nm.abs());
+        }
+        let cycle_s = s[s.len() - 1].t_s - s[0].t_s + self.dwell_s;
+        DutySummary {
+            cycle_s,
+            dwell_s: self.dwell_s,
+            peak_torque_nm,
+            rms_torque_nm: (totals.torque_squared / cycle_s).sqrt(),
+            peak_speed_rad_s: s.iter().map(|s| s.speed_rad_s.abs()).fold(0.0, f64::max),
+            mean_speed_rad_s: totals.abs_speed / cycle_s,
+            reflected_inertia_kg_m2: self.reflected_inertia_kg_m2,
+            rotor_inertia_kg_m2,
+            energy_motoring_j: totals.energy_out,
+            energy_regenerated_j: totals.energy_in,
+        }
+    }
+}
+
+/// Exact integrals over one segment of the linear interpolant.
+#[derive(Debug, Default)]
+struct Segment {
+    /// ∫ T² dt [N²·m²·s].
+    torque_squared: f64,
+    /// ∫ |ω| dt [rad].
+    abs_speed: f64,
+    /// ∫ max(T ω, 0) dt [J].
+    energy_out: f64,
+    /// ∫ max(−T ω, 0) dt [J].
+    energy_in: f64,
+}
+
+impl Segment {
+    /// Integrals over a segment of length `h` [s] on which T runs linearly from `torque.0` to
+    /// `torque.1` [N·m] and ω from `speed.0` to `speed.1` [rad/s].
+    fn integrate(h: f64, torque: (f64, f64), speed: (f64, f64)) -> Segment {
+        let (a, b) = torque;
+        let (w0, w1) = speed;
+        // ∫ (a + (b − a) s)² h ds over [0, 1] = h (a² + a b + b²) / 3
+        let torque_squared = h * (a * a + a * b + b * b) / 3.0;
+        // |ω| is linear, or two triangles split at the zero w0 / (w0 − w1)
+        let abs_speed = if w0 * w1 >= 0.0 {
+            0.5 * h * (w0.abs() + w1.abs())
+        } else {
+            0.5 * h * (w0 * w0 + w1 * w1) / (w0.abs() + w1.abs())
+        };
+        // P(s) = T(s) ω(s) keeps its sign between the zeros of T and ω; Simpson is exact on each piece
+        let zero = |p: f64, q: f64| (p * q < 0.0).then(|| p / (p - q));
+        let mut cuts = [0.0, 1.0, 1.0, 1.0];
+        let mut n = 1;
+        for z in [zero(a, b), zero(w0, w1)].into_iter().flatten() {
+            cuts[n] = z;
+            n += 1;
+        }
+        cuts[..n].sort_by(f64::total_cmp);
+        let power = |s: f64| (a + (b - a) * s) * (w0 + (w1 - w0) * s);
+        let (mut energy_out, mut energy_in) = (0.0, 0.0);
+        for piece in cuts[..=n].windows(2) {
+            let (s0, s1) = (piece[0], piece[1]);
+            let e = h * (s1 - s0) / 6.0 * (power(s0) + 4.0 * power(0.5 * (s0 + s1)) + power(s1));
+            if e > 0.0 {
+                energy_out += e;
+            } else {
+                energy_in -= e;
+            }
+        }
+        Segment { torque_squared, abs_speed, energy_out, energy_in }
+    }
+
+    fn add(&mut self, other: &Segment) {
+        self.torque_squared += other.torque_squared;
+        self.abs_speed += other.abs_speed;
+        self.energy_out += other.energy_out;
+        self.energy_in += other.energy_in;
+    }
+}
+
+/// A speed and a torque at the motor shaft.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct OperatingPoint {
+    /// Speed [rad/s].
+    pub speed_rad_s: f64,
+    /// Torque [N·m].
+    pub torque_nm: f64,
+}
+
+/// Duty-cycle figures at the motor shaft.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct DutySummary {
+    /// Cycle length: span of the samples plus the dwell [s].
+    pub cycle_s: f64,
+    /// Dwell at rest, included in `cycle_s` [s].
+    pub dwell_s: f64,
+    /// max |T| [N·m].
+    pub peak_torque_nm: f64,
+    /// √(∫ T² dt / t_cycle) [N·m].
+    pub rms_torque_nm: f64,
+    /// max |ω| [rad/s].
+    pub peak_speed_rad_s: f64,
+    /// ∫ |ω| dt / t_cycle, the "average motor speed" at which the RMS torque is checked against
+    /// the continuous (S1) curve (Siemens) [rad/s].
+    pub mean_speed_rad_s: f64,
+    /// Load inertia seen at the motor shaft [kg·m²].
+    pub reflected_inertia_kg_m2: f64,
+    /// Rotor inertia whose torque J_M ω̇ is included in the torques above (0: the load alone)
+    /// [kg·m²].
+    pub rotor_inertia_kg_m2: f64,
+    /// Mechanical energy the motor delivers, ∫ max(T ω, 0) dt [J].
+    pub energy_motoring_j: f64,
+    /// Mechanical energy flowing back into the motor (regeneration, for the drive's brake
+    /// resistor or DC link), ∫ max(−T ω, 0) dt [J].
+    pub energy_regenerated_j: f64,
+}
+
+impl DutySummary {
+    /// Peak speed [rpm].
+    pub fn peak_speed_rpm(&self) -> f64 {
+        rad_s_to_rpm(self.peak_speed_rad_s)
+    }
+
+    /// Mean speed [rpm].
+    pub fn mean_speed_rpm(&self) -> f64 {
+        rad_s_to_rpm(self.mean_speed_rad_s)
+    }
+
+    /// The RMS point: RMS torque at the mean speed.
+    pub fn rms_point(&self) -> OperatingPoint {
+        OperatingPoint { speed_rad_s: self.mean_speed_rad_s, torque_nm: self.rms_torque_nm }
+    }
+
+    /// J_load / J_rotor for a rotor of `rotor_inertia_kg_m2` [kg·m²]; `None` unless it is > 0.
+    pub fn inertia_ratio(&self, rotor_inertia_kg_m2: f64) -> Option<f64> {
+        (rotor_inertia_kg_m2 > 0.0).then(|| self.reflected_inertia_kg_m2 / rotor_inertia_kg_m2)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    /// The closed forms below are evaluated with a handful of roundings, and the sums run over
+    /// at most a few thousand segments: 1e-12 relative leaves a wide margin over the ~1e-15 per
+    /// operation.
+    const TOL: f64 = 1e-12;
+
+    fn assert_close(a: f64, b: f64, what: &str) {
+        assert!((a - b).abs() <= TOL * b.abs().max(1e-300), "{what}: {a} vs {b}");
+    }
+
+    fn cycle(points: &[(f64, f64, f64)], dwell_s: f64) -> MotorCycle {
+        let samples = points.iter().map(|&(t_s, torque_nm, speed_rad_s)| MotorSample { t_s, torque_nm, speed_rad_s });
+        MotorCycle::new(samples.collect(), 0.0, dwell_s).unwrap()
+    }
+
+    /// RMS of a constant is the constant; with a dwell d after t_m of it, T √(t_m / (t_m + d)),
+    /// and the mean speed drops by the same t_m / (t_m + d).
+    #[test]
+    fn constant_torque_with_and_without_dwell() {
+        let d = cycle(&[(0.0, 2.5, 10.0), (3.0, 2.5, 10.0)], 0.0).summary();
+        assert_close(d.rms_torque_nm, 2.5, "rms");
+        assert_close(d.peak_torque_nm, 2.5, "peak");
+        assert_close(d.energy_motoring_j, 2.5 * 10.0 * 3.0, "energy");
+        let d = cycle(&[(0.0, 2.5, 10.0), (3.0, 2.5, 10.0)], 1.0).summary();
+        assert_close(d.cycle_s, 4.0, "cycle");
+        assert_close(d.rms_torque_nm, 2.5 * (3.0f64 / 4.0).sqrt(), "rms with dwell");
+        assert_close(d.mean_speed_rad_s, 10.0 * 3.0 / 4.0, "mean speed with dwell");
+        assert_close(d.peak_speed_rpm(), 10.0 * 30.0 / PI, "rpm");
+        assert_eq!(d.rms_point(), OperatingPoint { speed_rad_s: d.mean_speed_rad_s, torque_nm: d.rms_torque_nm });
+    }
+
+    /// A ramp 0 → T over [0, t]: ∫ T² = T² t / 3, RMS = T / √3 — one segment, or the same line
+    /// cut into 1000 (the interpolant of a line is the line).
+    #[test]
+    fn rms_of_a_ramp_is_its_peak_over_root_three() {
+        let one = cycle(&[(0.0, 0.0, 0.0), (2.0, 6.0, 0.0)], 0.0).summary();
+        assert_close(one.rms_torque_nm, 6.0 / 3f64.sqrt(), "one segment");
+        let many: Vec<_> = (0..=1000).map(|k| (2.0 * k as f64 / 1000.0, 6.0 * k as f64 / 1000.0, 0.0)).collect();
+        assert_close(cycle(&many, 0.0).summary().rms_torque_nm, 6.0 / 3f64.sqrt(), "1000 segments");
+    }
+
+    /// A sin(2π t / P) sampled N times per period over whole periods. For the interpolant,
+    /// per segment h (a² + ab + b²)/3 with a = A sin x_k, b = A sin(x_k + δ), δ = 2π/N; over
+    /// whole periods Σ sin² x_k = N/2 and Σ sin x_k sin(x_k + δ) = (N/2) cos δ, so the mean
+    /// square is A² (2 + cos δ) / 6 exactly — which tends to A²/2 (RMS = A/√2) with relative
+    /// error δ²/12 in the RMS.
+    #[test]
+    fn rms_of_a_sine_over_whole_periods() {
+        let (amplitude, period_s, n, periods) = (3.0, 0.5, 400, 3);
+        let delta = 2.0 * PI / n as f64;
+        let points: Vec<_> = (0..=n * periods)
+            .map(|k| {
+                let x = k as f64 * delta;
+                (k as f64 * period_s / n as f64, amplitude * x.sin(), 1.0)
+            })
+            .collect();
+        let d = cycle(&points, 0.0).summary();
+        assert_close(d.rms_torque_nm, amplitude * ((2.0 + delta.cos()) / 6.0).sqrt(), "interpolant");
+        let continuous = amplitude / 2f64.sqrt();
+        let rel = (continuous - d.rms_torque_nm) / continuous;
+        assert!(rel > 0.0 && (rel - delta * delta / 12.0).abs() < 1e-3 * delta * delta, "{rel}");
+        // a sine torque at constant speed delivers and takes back equal energy over whole periods
+        assert!((d.energy_motoring_j - d.energy_regenerated_j).abs() < 1e-12 * d.energy_motoring_j);
+    }
+
+    /// ω from −1 to +1 rad/s over 2 s at constant T = 3 N·m: ∫|ω| = 2 triangles of 1/2;
+    /// motoring and regenerated energy are each T · 1/2 = 1.5 J.
+    #[test]
+    fn speed_through_zero_splits_motoring_and_regeneration() {
+        let d = cycle(&[(0.0, 3.0, -1.0), (2.0, 3.0, 1.0)], 0.0).summary();
+        assert_close(d.mean_speed_rad_s, 0.5, "mean |ω|");
+        assert_close(d.energy_motoring_j, 1.5, "out");
+        assert_close(d.energy_regenerated_j, 1.5, "in");
+        // torque and speed crossing zero at different times: T = 2 − 4t, ω = 4t − 1 on [0, 1], so
+        // P = −16 t² + 12 t − 2, ≥ 0 on [1/4, 1/2] with ∫ = 1/24 there; ∫₀¹ P = −16/3 + 6 − 2 = −4/3,
+        // so the negative part is 4/3 + 1/24
+        let d = cycle(&[(0.0, 2.0, -1.0), (1.0, -2.0, 3.0)], 0.0).summary();
+        assert_close(d.energy_motoring_j, 1.0 / 24.0, "out");
+        assert_close(d.energy_regenerated_j, 4.0 / 3.0 + 1.0 / 24.0, "in");
+    }
+
+    /// Triangular speed 0 → W → 0 (t_a each way) with no load: the rotor alone needs ±J W / t_a,
+    /// so peak = RMS = J W / t_a; it takes ½ J W² while accelerating and gives it back braking.
+    #[test]
+    fn rotor_inertia_adds_its_acceleration_torque() {
+        let (j, w, ta) = (2e-4, 300.0, 0.15);
+        let c = cycle(&[(0.0, 0.0, 0.0), (ta, 0.0, w), (2.0 * ta, 0.0, 0.0)], 0.0);
+        assert_eq!(c.summary().rms_torque_nm, 0.0);
+        let d = c.summary_with_rotor(j).unwrap();
+        assert_close(d.peak_torque_nm, j * w / ta, "peak");
+        assert_close(d.rms_torque_nm, j * w / ta, "rms");
+        assert_close(d.energy_motoring_j, 0.5 * j * w * w, "out");
+        assert_close(d.energy_regenerated_j, 0.5 * j * w * w, "in");
+        assert!(c.summary_with_rotor(-1.0).is_err());
+    }
+
+    /// Lift a 100 N load on an 8 mm screw (η = 0.9) at 0.1 m/s for 1 s, then lower it: the motor
+    /// delivers F v t / η and gets back F v t η; a jump at t = 1 is written as two samples.
+    #[test]
+    fn a_screw_cycle_reflects_load_power_both_ways() {
+        let screw = Transmission::Screw { lead_m: 0.008, efficiency: 0.9 };
+        let load = [(0.0, 0.1), (1.0, 0.1), (1.0, -0.1), (2.0, -0.1)].map(|(t_s, speed)| LoadSample {
+            t_s,
+            effort: 100.0,
+            speed,
+        });
+        let c = MotorCycle::from_load(&load, &screw, 20.0, 0.0).unwrap();
+        let d = c.summary();
+        assert_close(d.energy_motoring_j, 100.0 * 0.1 / 0.9, "lifting");
+        assert_close(d.energy_regenerated_j, 100.0 * 0.1 * 0.9, "lowering");
+        assert_close(d.peak_speed_rad_s, 0.1 * 2.0 * PI / 0.008, "speed");
+        assert_close(d.reflected_inertia_kg_m2, 20.0 * (0.008 / (2.0 * PI)).powi(2), "inertia");
+        assert_close(d.inertia_ratio(1e-4).unwrap(), d.reflected_inertia_kg_m2 / 1e-4, "ratio");
+        assert_eq!(d.inertia_ratio(0.0), None);
+    }
+
+    #[test]
+    fn bad_cycles_are_refused_with_the_sample() {
+        let s = |t_s, torque_nm| MotorSample { t_s, torque_nm, speed_rad_s: 0.0 };
+        assert_eq!(MotorCycle::new(vec![s(0.0, 1.0)], 0.0, 0.0), Err(DutyError::TooFewSamples { count: 1 }));
+        assert_eq!(
+            MotorCycle::new(vec![s(0.0, 1.0), s(1.0, 1.0), s(0.5, 1.0)], 0.0, 0.0),
+            Err(DutyError::TimeGoesBack { index: 2, t_s: 0.5, previous_s: 1.0 })
+        );
+        let e = MotorCycle::new(vec![s(0.0, 1.0), s(1.0, f64::NAN)], 0.0, 0.0).unwrap_err();
+        assert!(matches!(e, DutyError::NonFinite { index: 1, field: "torque_nm", .. }), "{e}");
+        assert_eq!(MotorCycle::new(vec![s(1.0, 1.0), s(1.0, 2.0)], 0.0, 0.0), Err(DutyError::NoDuration { t_s: 1.0 }));
+        let e = MotorCycle::new(vec![s(0.0, 1.0), s(1.0, 1.0)], 0.0, -2.0).unwrap_err();
+        assert_eq!(e.to_string(), "`dwell_s` = -2; expected a finite value >= 0 [s]");
+        let bad = Transmission::Gearbox { ratio: -3.0, efficiency: 0.9 };
+        assert!(matches!(MotorCycle::from_load(&[], &bad, 0.0, 0.0), Err(DutyError::Transmission(_))));
+        assert!(matches!(LoadSample::series(&[0.0], &[], &[1.0]), Err(DutyError::LengthMismatch { .. })));
+    }
+}
