@@ -3,11 +3,10 @@
 //!
 //! A load is sampled as (t [s], effort [N·m | N], speed [rad/s | m/s]); the effort is what the
 //! load needs, its own inertial part (m a, J α) included — e.g. the generalized force of
-//! [`crate::sim::inverse`]. Each sample is reflected through a
-//! [`Transmission`](super::transmission::Transmission) (motoring or back-driven) to a motor
-//! sample (t, T, ω). Between samples, T(t) and ω(t) are the straight lines through them (the
-//! *linear interpolant*); every figure below is the exact value for that interpolant, with
-//! nothing sampled again:
+//! [`crate::sim::inverse`]. Each sample is reflected through a [`Transmission`] (motoring or
+//! back-driven) to a motor sample (t, T, ω). Between samples, T(t) and ω(t) are the straight
+//! lines through them (the *linear interpolant*); every figure below is the exact value for that
+//! interpolant, with nothing sampled again:
 //!
 //! - segment [t_i, t_i+1], h = t_i+1 − t_i, ends a, b: ∫ T² dt = h (a² + a b + b²) / 3;
 //! - ∫ |ω| dt = h (|ω_i| + |ω_i+1|) / 2, or h (ω_i² + ω_i+1²) / (2 (|ω_i| + |ω_i+1|)) when ω

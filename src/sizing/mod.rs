@@ -11,4 +11,5 @@
 
 pub mod catalogue;
 pub mod duty;
+pub mod selection;
 pub mod transmission;
