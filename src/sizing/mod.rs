@@ -10,3 +10,7 @@
 //! only in names that say so.
 
 pub mod ball_screw;
+pub mod catalogue;
+pub mod duty;
+pub mod selection;
+pub mod transmission;
