@@ -8,3 +8,5 @@
 //!
 //! Everything here is SI (N, m, s, rad, W); conventional units (rpm, kW·min/rot, kg·cm) appear
 //! only in names that say so.
+
+pub mod traction;
