@@ -13,4 +13,5 @@ pub mod ball_screw;
 pub mod catalogue;
 pub mod duty;
 pub mod selection;
+pub mod traction;
 pub mod transmission;
