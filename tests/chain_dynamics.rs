@@ -33,7 +33,7 @@ fn body(mass: f64, com: [f64; 3], inertia: [f64; 3]) -> Body {
 }
 
 fn chain(modules: Vec<ChainModule>, gravity: [f64; 3]) -> Chain {
-    Chain { name: "test".into(), modules, gravity_m_s2: Vector3::from(gravity) }
+    Chain { name: "test".into(), modules, gravity_m_s2: Vector3::from(gravity), operating_point: None }
 }
 
 /// Planar two-link arm about z, gravity −y: the textbook closed forms (e.g. Spong, Hutchinson &

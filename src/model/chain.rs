@@ -51,6 +51,24 @@ pub struct ChainModule {
     pub drive: Option<Drive>,
 }
 
+/// A state of a chain: one value of q, q̇ and q̈ per module [m | rad, per s, per s²].
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
+pub struct ChainState {
+    /// q [m | rad].
+    pub q: Vec<f64>,
+    /// q̇ [m/s | rad/s].
+    pub qd: Vec<f64>,
+    /// q̈ [m/s² | rad/s²].
+    pub qdd: Vec<f64>,
+}
+
+impl ChainState {
+    /// All zero, for `n` modules.
+    pub fn zero(n: usize) -> ChainState {
+        ChainState { q: vec![0.0; n], qd: vec![0.0; n], qdd: vec![0.0; n] }
+    }
+}
+
 /// A validated serial chain on a fixed base. Immutable; share it freely.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Chain {
@@ -60,6 +78,8 @@ pub struct Chain {
     pub modules: Vec<ChainModule>,
     /// Gravitational acceleration in the world frame [m/s²].
     pub gravity_m_s2: Vector3<f64>,
+    /// The state its drives are sized at, if the file gives one (`[operating_point]`).
+    pub operating_point: Option<ChainState>,
 }
 
 impl Chain {
@@ -77,6 +97,20 @@ impl Chain {
     /// rotation (seed 000's "TRTTR").
     pub fn kinds(&self) -> String {
         self.modules.iter().map(|m| m.kind.letter()).collect()
+    }
+
+    /// The state variables' names in order `NAME, NAME_dot, NAME_ddot` per module, as the
+    /// command line and `[operating_point]` write them.
+    pub fn state_names(&self) -> Vec<String> {
+        self.modules
+            .iter()
+            .flat_map(|m| [m.name.clone(), format!("{}_dot", m.name), format!("{}_ddot", m.name)])
+            .collect()
+    }
+
+    /// Sets the state variable `state_names()[k]` of `state` to `value`.
+    pub fn assign(state: &mut ChainState, k: usize, value: f64) {
+        [&mut state.q, &mut state.qd, &mut state.qdd][k % 3][k / 3] = value;
     }
 
     /// The sum of the bodies' masses [kg].

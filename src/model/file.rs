@@ -9,7 +9,7 @@ use nalgebra::{Matrix3, Rotation3, Vector3};
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::chain::{Body, Chain, ChainModule, JointKind, inertia_problem};
+use super::chain::{Body, Chain, ChainModule, ChainState, JointKind, inertia_problem};
 use super::drive_file::{DriveFile, drive};
 use super::vehicle::{Module, Vehicle, WheelEnergy, Wheels};
 use crate::source::{InputError, LoadError, SourceFile};
@@ -185,6 +185,7 @@ struct ChainFile {
     description: Option<String>,
     gravity_m_s2: Spanned<Vec<Spanned<f64>>>,
     modules: Option<Spanned<Vec<ChainModuleFile>>>,
+    operating_point: Option<std::collections::BTreeMap<Spanned<String>, Spanned<f64>>>,
 }
 
 #[derive(Deserialize)]
@@ -342,7 +343,36 @@ fn chain(source: &SourceFile) -> Result<(Chain, Vec<Warning>), InputError> {
              intended, or a unit slip?"
         )));
     }
-    let chain = Chain { name: file.name.unwrap_or_else(|| file_stem(source)), modules, gravity_m_s2 };
+    let mut chain =
+        Chain { name: file.name.unwrap_or_else(|| file_stem(source)), modules, gravity_m_s2, operating_point: None };
+    if let Some(point) = &file.operating_point {
+        let names = chain.state_names();
+        let mut state = ChainState::zero(chain.dof());
+        for (name, value) in point {
+            let key = format!("operating_point.{}", name.get_ref());
+            let Some(k) = names.iter().position(|n| n == name.get_ref()) else {
+                return Err(source.value_error(
+                    name.span(),
+                    &key,
+                    format!(
+                        "`{}` is not a state variable of this chain; expected one of {}",
+                        name.get_ref(),
+                        names.join(", ")
+                    ),
+                ));
+            };
+            let v = *value.get_ref();
+            if !v.is_finite() {
+                return Err(source.value_error(
+                    value.span(),
+                    &key,
+                    "expected a finite number (SI: m, rad, per s, per s²)",
+                ));
+            }
+            Chain::assign(&mut state, k, v);
+        }
+        chain.operating_point = Some(state);
+    }
     Ok((chain, warnings))
 }
 

@@ -7,6 +7,6 @@ mod drive_file;
 pub mod file;
 pub mod vehicle;
 
-pub use chain::{Body, Chain, ChainModule, JointKind};
+pub use chain::{Body, Chain, ChainModule, ChainState, JointKind};
 pub use file::{Model, Warning, load, parse};
 pub use vehicle::{Module, SINGULARITY_MARGIN, Vehicle, WheelEnergy, Wheels};

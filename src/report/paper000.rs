@@ -9,31 +9,10 @@ use std::path::Path;
 use super::inverse::{file_stem, plot_paths, write_plots};
 use super::vehicle::ReportError;
 use crate::dynamics::chain::{Workspace, rnea};
-use crate::model::{Chain, JointKind};
+use crate::model::{Chain, ChainState, JointKind};
 use crate::sim::inverse::{DEFAULT_SAMPLE_DT_S, inverse};
 use crate::sim::task::builtin::TASKS;
 use crate::source::SourceFile;
-
-/// The operating point of section 4 (q1 = π/4, v2 = 0.25 m, q̇1 = 0.75 rad/s, v̈1 = 1 m/s²,
-/// v̇2 = 0.4 m/s) with the values the paper leaves out chosen as stated: v̇1 = 0.5 m/s
-/// (assumption; the paper uses v̇1 without a value), every other coordinate, rate and
-/// acceleration 0. Coordinates in the order v1, q1, v2, v3, q2 [m, rad].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct OperatingPoint {
-    /// q [m | rad].
-    pub q: [f64; 5],
-    /// q̇ [m/s | rad/s].
-    pub qd: [f64; 5],
-    /// q̈ [m/s² | rad/s²].
-    pub qdd: [f64; 5],
-}
-
-/// Section 4's operating point (see [`OperatingPoint`] for the assumptions).
-pub const OPERATING_POINT: OperatingPoint = OperatingPoint {
-    q: [0.0, std::f64::consts::FRAC_PI_4, 0.25, 0.0, 0.0],
-    qd: [0.5, 0.75, 0.4, 0.0, 0.0],
-    qdd: [1.0, 0.0, 0.0, 0.0, 0.0],
-};
 
 /// g in the paper's P_i = m_i g (eq 30: "g = 9.8 m/s2") [m/s²].
 const PAPER_G: f64 = 9.8;
@@ -52,11 +31,15 @@ pub struct Row {
 /// Evaluates eq 23 as printed with the model's masses, l3, and J_Δ1^(2), J_Δ1^(3) (the first two
 /// rotation modules' inertias about the vertical). At this operating point q̇2 = v̇3 = 0, so
 /// the terms in l4, l5, J4, J5 vanish and need no value.
-fn eq23(c: &Chain, p: &OperatingPoint) -> [f64; 5] {
+fn eq23(c: &Chain, p: &ChainState) -> [f64; 5] {
     let m: Vec<f64> = c.modules.iter().map(|m| m.body.mass_kg).collect();
     let l3 = c.modules[2].placement_m.y;
     let (j2, j3) = (c.modules[1].body.inertia_kg_m2[(2, 2)], c.modules[2].body.inertia_kg_m2[(2, 2)]);
-    let ([_, q1, v2, _, q2], [dv1, dq1, dv2, dv3, _], [ddv1, ddq1, ddv2, ddv3, _]) = (p.q, p.qd, p.qdd);
+    let (&[_, q1, v2, _, q2], &[dv1, dq1, dv2, dv3, _], &[ddv1, ddq1, ddv2, ddv3, _]) =
+        (p.q.as_slice(), p.qd.as_slice(), p.qdd.as_slice())
+    else {
+        unreachable!("compare checks the chain has five modules");
+    };
     let (sum_m, m345, m45) = (m.iter().sum::<f64>(), m[2] + m[3] + m[4], m[3] + m[4]);
     let r3 = l3 + v2;
     [
@@ -74,8 +57,9 @@ fn eq23(c: &Chain, p: &OperatingPoint) -> [f64; 5] {
 }
 
 /// The exact model's generalized forces beside eq 23's, at `point`.
-pub fn compare(chain: &Chain, point: &OperatingPoint) -> Vec<Row> {
+pub fn compare(chain: &Chain, point: &ChainState) -> Vec<Row> {
     assert_eq!(chain.dof(), 5, "the TRTTR comparison needs the five-module chain");
+    assert_eq!(point.q.len(), 5, "a state of the five-module chain");
     let mut ws = Workspace::new(chain);
     let tau = rnea(&mut ws, &point.q, &point.qd, &point.qdd).clone();
     let paper = eq23(chain, point);
@@ -141,9 +125,12 @@ fn tasks_section(dir: &Path, chain: &Chain) -> Result<String, ReportError> {
     Ok(md)
 }
 
-/// The report's section for seed 000's arm, writing its plots into `dir`.
+/// The report's section for seed 000's arm at its file's `[operating_point]` (section 4's),
+/// writing its plots into `dir`.
 pub fn section(dir: &Path, chain: &Chain) -> Result<String, ReportError> {
-    let p = &OPERATING_POINT;
+    let p = chain.operating_point.as_ref().ok_or_else(|| {
+        ReportError::Task(format!("model `{}` has no [operating_point] to compare eq 23 at", chain.name))
+    })?;
     let rows: Vec<Vec<String>> = compare(chain, p)
         .iter()
         .map(|r| {
@@ -182,9 +169,10 @@ mod tests {
     #[test]
     fn exact_q1_has_no_gravity_for_the_horizontal_base_translation() {
         let c = builtin::trttr_demining();
-        let rows = compare(&c, &OPERATING_POINT);
+        let point = c.operating_point.clone().expect("the shipped model has one");
+        let rows = compare(&c, &point);
         // gravity acts along z, v1 along y: a static chain needs no force on v1
-        let still = OperatingPoint { q: OPERATING_POINT.q, qd: [0.0; 5], qdd: [0.0; 5] };
+        let still = ChainState { q: point.q.clone(), ..ChainState::zero(5) };
         assert!(compare(&c, &still)[0].exact.abs() < 1e-12);
         // and eq 23 still charges it with the weights
         let weights: f64 = c.modules.iter().map(|m| m.body.mass_kg).sum::<f64>() * PAPER_G;
