@@ -498,7 +498,7 @@ pub struct ScrewDuty<'a> {
 }
 
 /// Which way a check's value must lie from its limit.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub enum Sense {
     /// Passes when value ≤ limit (a speed, a load).
     AtMost,
@@ -507,7 +507,7 @@ pub enum Sense {
 }
 
 /// One check: a value against its limit.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Check {
     /// What the duty asks for [`unit`](Self::unit).
     pub value: f64,
@@ -536,7 +536,7 @@ impl Check {
 }
 
 /// A check that could not be made: the inputs it needs and lacks.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error, serde::Serialize)]
 #[error("not checked: needs {}", .missing.join(", "))]
 pub struct NotChecked {
     /// Names of the missing fields (`VendorData` or `ScrewDuty`).
@@ -544,7 +544,7 @@ pub struct NotChecked {
 }
 
 /// Every vendor check of a screw over a duty cycle, with the figures they rest on.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ScrewChecks {
     /// Largest |screw speed| over the duty cycle [rpm].
     pub max_speed_rpm: f64,
@@ -750,7 +750,7 @@ pub mod paper000 {
     };
 
     /// Table 1's four results.
-    #[derive(Debug, Clone, Copy, PartialEq)]
+    #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
     pub struct Table1 {
         /// F_f [N].
         pub friction_force_n: f64,
@@ -773,7 +773,7 @@ pub mod paper000 {
 
     /// Whether the screw force carries the weights Σ P_i (eq 29 as printed) or not (a
     /// horizontal axis, as docs/errata.md E000-2 finds the base translation is).
-    #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
     pub enum Weights {
         /// F_sb includes Σ P_i = (Σ m) g, as eq 29 prints it.
         Included,
@@ -836,7 +836,7 @@ pub mod paper000 {
     }
 
     /// One evaluation of eqs 29 and 32 at a chosen v̇1 and η_r.
-    #[derive(Debug, Clone, Copy, PartialEq)]
+    #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
     pub struct Evaluation {
         /// v̇1 [m/s].
         pub base_speed_m_s: f64,
@@ -855,7 +855,7 @@ pub mod paper000 {
     }
 
     /// The η_r the printed P_m / n_m implies at a v̇1: η_r = F_sb(v̇1) / (F_sb / η_r)_printed.
-    #[derive(Debug, Clone, Copy, PartialEq)]
+    #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
     pub struct ImpliedEfficiency {
         /// v̇1 [m/s].
         pub base_speed_m_s: f64,
@@ -866,7 +866,7 @@ pub mod paper000 {
     }
 
     /// The v̇1 the printed P_m / n_m implies at an η_r (eq 29's LHS is linear in v̇1).
-    #[derive(Debug, Clone, Copy, PartialEq)]
+    #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
     pub struct ImpliedBaseSpeed {
         /// η_r [-].
         pub bearing_efficiency: f64,
@@ -877,7 +877,7 @@ pub mod paper000 {
     }
 
     /// What Table 1's numbers imply, computed from the inputs (for the report and the errata).
-    #[derive(Debug, Clone, PartialEq)]
+    #[derive(Debug, Clone, PartialEq, serde::Serialize)]
     pub struct Implications {
         /// Table 1 as printed.
         pub printed: Table1,

@@ -11,6 +11,7 @@
 
 pub mod ball_screw;
 pub mod catalogue;
+pub mod chain;
 pub mod duty;
 pub mod selection;
 pub mod traction;

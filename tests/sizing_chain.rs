@@ -1,0 +1,113 @@
+//! Drive sizing of a serial chain from its exact dynamics (`sizing::chain`): seed 000's base
+//! ball screw at the paper's operating point, and every drive along a task — checked against
+//! the vendor torque formula and against power conservation through lossless transmissions.
+
+use std::f64::consts::PI;
+
+use modyn::model::drive::Drive;
+use modyn::model::file::builtin;
+use modyn::sim::inverse::inverse;
+use modyn::sizing::catalogue;
+use modyn::sizing::chain::{drives_along, guide_friction_n, screw_at_state, select_at_state};
+use modyn::sizing::selection::Limits;
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+/// Rounding of a few dozen operations on O(1-100) values: 1e-12 relative leaves 100× room.
+const TOL: f64 = 1e-12;
+
+#[test]
+fn base_screw_at_the_operating_point_follows_the_vendor_formula() {
+    let c = builtin::trttr_demining();
+    let point = c.operating_point.clone().expect("shipped with section 4's point");
+    let s = screw_at_state(&c, 0, &point).unwrap();
+    // eq 30 with the model's masses (166.88 kg) and |g| = 9.81, not the paper's 9.8
+    assert!(rel(s.friction_force_n, 0.02 * 166.88 * 9.81) < TOL);
+    assert!(rel(guide_friction_n(&c, 0, 0.02), s.friction_force_n) < TOL);
+    // moving forward (v̇1 = 0.5 m/s): friction adds to the exact joint force
+    assert!(rel(s.axial_force_n, s.joint_force_n + s.friction_force_n) < TOL);
+    // eq 31 from the file's lead and ball-centre diameter
+    assert!(rel(s.dwell_angle_deg, (0.008 / (PI * 0.03)).atan().to_degrees()) < TOL);
+    // the vendor form T = F p_h / (2π η η_r), η = tan φ / tan(φ + ρ): an independent route to
+    // eqs 25-27's F d0 tan(φ + ρ) / (2 η_r)
+    let phi = (0.008 / (PI * 0.03)).atan();
+    let rho = (1e-5 / (0.0055 * 30f64.to_radians().sin())).atan();
+    let eta = phi.tan() / (phi + rho).tan();
+    assert!(rel(s.driving_moment_nm, s.axial_force_n * 0.008 / (2.0 * PI * eta * 0.95)) < TOL);
+    // eq 32's ratio is the moment over 60 000/2π
+    assert!(rel(s.power_speed_ratio_kw_min_per_rev, s.driving_moment_nm * 2.0 * PI / 60_000.0) < TOL);
+    // 0.5 m/s on an 8 mm lead: 62.5 rev/s
+    assert!(rel(s.motor_speed_rpm, 3750.0) < TOL);
+}
+
+#[test]
+fn at_the_operating_point_a_motor_is_selected_or_the_nearest_named() {
+    let c = builtin::trttr_demining();
+    let s = screw_at_state(&c, 0, c.operating_point.as_ref().unwrap()).unwrap();
+    let cat = catalogue::builtin();
+    let sel = select_at_state(&cat, &s, &Limits::default()).unwrap();
+    // the torque is small (no weights on a horizontal axis, E000-2), the speed is not: every
+    // feasible motor reaches 3750 rpm and the required torque with the safety factor
+    for cand in &sel.feasible {
+        let speed = cand.check(modyn::sizing::selection::CheckKind::Speed).unwrap();
+        assert!(speed.required <= speed.available.unwrap_or(f64::INFINITY), "{}", cand.motor.name);
+    }
+    assert!(sel.best().is_ok() || !sel.rejected.is_empty());
+}
+
+#[test]
+fn lossless_drives_pass_the_joint_power_to_the_motor_unchanged() {
+    let mut c = builtin::trttr_demining();
+    // make both drives lossless: no rolling friction, bearings and gearbox at η = 1, no guides'
+    // friction, no shaft length (no shaft inertia)
+    for m in &mut c.modules {
+        m.drive = match m.drive {
+            Some(Drive::BallScrew { mut geometry, mut vendor, .. }) => {
+                geometry.rolling_friction_m = 0.0;
+                geometry.bearing_efficiency = 1.0;
+                vendor.unsupported_length_m = None;
+                Some(Drive::BallScrew { geometry, vendor, guide_friction: 0.0 })
+            }
+            Some(Drive::Gearbox { ratio, .. }) => Some(Drive::Gearbox { ratio, efficiency: 1.0 }),
+            other => other,
+        };
+    }
+    let task =
+        modyn::sim::task::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tasks/trttr-demining.toml"), &c)
+            .unwrap();
+    let run = inverse(&c, &task, 0.01).unwrap();
+    let cat = catalogue::builtin();
+    let drives = drives_along(&c, &run, &cat, &Limits::default()).unwrap();
+    assert_eq!(drives.iter().map(|d| d.module.as_str()).collect::<Vec<_>>(), ["v1", "q1"]);
+    for d in &drives {
+        let i = c.modules.iter().position(|m| m.name == d.module).unwrap();
+        let scale =
+            run.modules[i].force.iter().zip(&run.modules[i].velocity).map(|(f, v)| (f * v).abs()).fold(0.0, f64::max);
+        for (s, sample) in d.cycle.samples().iter().enumerate() {
+            let joint_power = run.modules[i].power[s];
+            let motor_power = sample.torque_nm * sample.speed_rad_s;
+            assert!((motor_power - joint_power).abs() <= TOL * scale, "{} at t = {}", d.module, sample.t_s);
+        }
+    }
+}
+
+#[test]
+fn the_screw_checks_run_on_the_shipped_model() {
+    let c = builtin::trttr_demining();
+    let task =
+        modyn::sim::task::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tasks/trttr-demining.toml"), &c)
+            .unwrap();
+    let run = inverse(&c, &task, 0.01).unwrap();
+    let cat = catalogue::builtin();
+    let drives = drives_along(&c, &run, &cat, &Limits::default()).unwrap();
+    let screw = drives[0].screw.as_ref().expect("v1 is a ball screw");
+    // the model gives root diameter, length and fixity: critical speed and buckling are checked
+    assert!(screw.critical_speed.is_ok() && screw.buckling.is_ok());
+    // no load rating in the model: the life is not checked, and says why
+    assert!(screw.life.is_err());
+    // the peak motor speed is the task's peak base speed over the lead
+    let peak_v = run.modules[0].summary.peak_abs_speed;
+    assert!(drives[0].duty.peak_speed_rad_s >= 0.999 * peak_v * 2.0 * PI / 0.008);
+}
