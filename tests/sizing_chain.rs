@@ -111,3 +111,53 @@ fn the_screw_checks_run_on_the_shipped_model() {
     let peak_v = run.modules[0].summary.peak_abs_speed;
     assert!(drives[0].duty.peak_speed_rad_s >= 0.999 * peak_v * 2.0 * PI / 0.008);
 }
+
+fn modyn(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_modyn"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("runs")
+}
+
+#[test]
+fn size_prints_table_1s_keys_and_a_motor_as_json() {
+    let out = modyn(&["size", "models/trttr-demining.toml", "--task", "tasks/trttr-demining.toml", "--format", "json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let c = builtin::trttr_demining();
+    let s = screw_at_state(&c, 0, c.operating_point.as_ref().unwrap()).unwrap();
+    // the command prints what the library computes (1e-15: serde_json's float parsing may be
+    // off by an ulp)
+    for (key, value) in [
+        ("friction_force_n", s.friction_force_n),
+        ("dwell_angle_deg", s.dwell_angle_deg),
+        ("power_speed_ratio_kw_min_per_rev", s.power_speed_ratio_kw_min_per_rev),
+        ("driving_moment_nm", s.driving_moment_nm),
+    ] {
+        assert!(rel(v[key].as_f64().unwrap(), value) < 1e-15, "{key}");
+    }
+    let cat = catalogue::builtin();
+    let best = select_at_state(&cat, &s, &Limits::default()).unwrap().best().unwrap().motor.name.clone();
+    assert_eq!(v["selected_motor"].as_str(), Some(best.as_str()));
+    // both drives sized along the task, each with a choice or the nearest miss
+    let drives = v["drives"].as_array().unwrap();
+    assert_eq!(drives.len(), 2);
+    for d in drives {
+        assert!(d["selection"]["selected_motor"].is_string() || d["selection"]["no_fit"].is_object());
+    }
+}
+
+#[test]
+fn size_refuses_what_it_cannot_size() {
+    let out = modyn(&["size", "models/articulated-inspection.toml"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("modyn traction"));
+    let out = modyn(&["size", "models/trttr-demining.toml", "--catalogue", "no-such-catalogue.toml"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no-such-catalogue.toml"));
+    // a safety factor below 1 is refused, naming it
+    let out = modyn(&["size", "models/trttr-demining.toml", "--safety-factor", "0.5"]);
+    assert_eq!(out.status.code(), Some(1), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("safety_factor"));
+}

@@ -1,8 +1,5 @@
 //! `modyn inverse MODEL --task FILE [--sample-dt-s DT] [--format csv|json|text] [--out DIR]`.
-//!
-//! The tables and plots are built here because `src/report/` is being reworked at the same
-//! time; they belong in `src/report/inverse.rs` (move [`run_csv`], [`run_json`], [`summary_text`]
-//! and [`write_plots`] there verbatim once `report/mod.rs` can take a `pub mod inverse;`).
+//! The tables and plots come from `report::inverse`.
 
 use std::path::Path;
 

@@ -6,6 +6,7 @@ mod eom;
 mod inverse;
 mod report;
 mod simulate;
+mod size;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -80,6 +81,27 @@ pub enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Size a serial chain's drives: Table 1's figures at the model's [operating_point] for a
+    /// ball-screw module, and every drive's duty cycle along a task, each with a motor choice.
+    Size {
+        /// Model file (TOML, kind = "chain", with [modules.drive] tables).
+        model: PathBuf,
+        /// Task file (TOML): size every drive along it.
+        #[arg(long)]
+        task: Option<PathBuf>,
+        /// Motor catalogue (TOML, the format of catalogues/motors.toml); default: the built-in one.
+        #[arg(long)]
+        catalogue: Option<PathBuf>,
+        /// Torque safety factor ≥ 1 (default 1.5).
+        #[arg(long)]
+        safety_factor: Option<f64>,
+        /// Largest load-to-rotor inertia ratio (default 10).
+        #[arg(long)]
+        max_inertia_ratio: Option<f64>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = TextOrJson::Text)]
+        format: TextOrJson,
+    },
     /// Run everything on the built-in models and write a report.
     Report {
         /// Output directory.
@@ -121,6 +143,16 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
         Command::Inverse { model, task, sample_dt_s, format, out } => {
             inverse::run(&model, &task, sample_dt_s, format, out.as_deref())
+        }
+        Command::Size { model, task, catalogue, safety_factor, max_inertia_ratio, format } => {
+            size::run(&size::Options {
+                model: &model,
+                task: task.as_deref(),
+                catalogue: catalogue.as_deref(),
+                safety_factor,
+                max_inertia_ratio,
+                format,
+            })
         }
         Command::Report { out } => report::run(&out),
     }

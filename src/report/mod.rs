@@ -4,6 +4,7 @@ pub mod chain;
 pub mod inverse;
 pub mod paper000;
 pub mod plot;
+pub mod sizing;
 pub mod table;
 pub mod vehicle;
 
@@ -19,7 +20,9 @@ pub fn write_report(dir: &Path, vehicle: &Vehicle) -> Result<PathBuf, vehicle::R
          `docs/errata.md` says why.\n\n",
     );
     md += &vehicle::cases_section(dir, vehicle)?;
-    md += &paper000::section(dir, &crate::model::file::builtin::trttr_demining())?;
+    let trttr = crate::model::file::builtin::trttr_demining();
+    md += &paper000::section(dir, &trttr)?;
+    md += &sizing::section(dir, &trttr, &crate::sizing::catalogue::builtin())?;
     let index = dir.join("index.md");
     crate::io::write_atomic(&index, md.as_bytes())?;
     Ok(index)

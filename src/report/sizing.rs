@@ -1,0 +1,396 @@
+//! Drive sizing of a serial chain for people: the text and JSON of `modyn size`, the report's
+//! sizing section for seed 000's arm (Table 1 beside modyn's figures, the motor choices, and
+//! the torque plots against the chosen motors' limits).
+
+use std::path::Path;
+
+use serde_json::{Value, json};
+
+use super::plot::{Figure, Panel, Series, write_svg};
+use super::vehicle::ReportError;
+use crate::model::Chain;
+use crate::sim::inverse::{DEFAULT_SAMPLE_DT_S, inverse};
+use crate::sim::task::builtin::TASKS;
+use crate::sizing::ball_screw::paper000;
+use crate::sizing::catalogue::{Catalogue, Motor, rad_s_to_rpm};
+use crate::sizing::chain::{DriveDuty, ScrewAtState, SizingError, drives_along, screw_at_state, select_at_state};
+use crate::sizing::selection::{Candidate, Limits, Requirements, Selection, select};
+use crate::source::SourceFile;
+
+/// Everything `modyn size` computes for a chain.
+pub struct ChainSizing<'c> {
+    /// Table 1's figures for the first ball-screw module at the model's `[operating_point]`, and
+    /// the motor choice for them (None without a ball screw or an operating point).
+    pub at_point: Option<(ScrewAtState, Selection<'c>)>,
+    /// Every drive along the task, if one was given.
+    pub along_task: Vec<DriveDuty<'c>>,
+}
+
+/// Sizes `chain`'s drives: at its operating point, and along `run` if given.
+pub fn size_chain<'c>(
+    chain: &Chain,
+    run: Option<&crate::sim::inverse::InverseRun>,
+    catalogue: &'c Catalogue,
+    limits: &Limits,
+) -> Result<ChainSizing<'c>, SizingError> {
+    let screw_module = chain.modules.iter().position(|m| m.drive.is_some_and(|d| d.name() == "ball-screw"));
+    let at_point = match (screw_module, &chain.operating_point) {
+        (Some(i), Some(state)) => {
+            let point = screw_at_state(chain, i, state)?;
+            let selection = select_at_state(catalogue, &point, limits)?;
+            Some((point, selection))
+        }
+        _ => None,
+    };
+    let along_task = match run {
+        Some(run) => drives_along(chain, run, catalogue, limits)?,
+        None => Vec::new(),
+    };
+    Ok(ChainSizing { at_point, along_task })
+}
+
+fn candidate_json(c: &Candidate) -> Value {
+    json!({ "motor": c.motor.name, "fit": c.fit(), "mass_kg": c.motor.mass_kg, "checks": c.checks })
+}
+
+/// The choice: the best motor, or none and the nearest with the limit it fails.
+fn selection_json(s: &Selection) -> Value {
+    let (selected, nearest) = match s.best() {
+        Ok(best) => (json!(best.motor.name), Value::Null),
+        Err(no) => (Value::Null, json!({ "motor": no.motor, "fails": no.check, "message": no.to_string() })),
+    };
+    json!({
+        "selected_motor": selected,
+        "no_fit": nearest,
+        "limits": s.limits,
+        "feasible": s.feasible.iter().map(candidate_json).collect::<Vec<_>>(),
+        "rejected": s.rejected.iter().map(candidate_json).collect::<Vec<_>>(),
+    })
+}
+
+/// `modyn size --format json`. For a ball-screw chain with an operating point the top level has
+/// Table 1's keys (`friction_force_n`, `dwell_angle_deg`, `power_speed_ratio_kw_min_per_rev`,
+/// `driving_moment_nm`) and `selected_motor`.
+pub fn chain_json(chain: &Chain, sizing: &ChainSizing) -> Value {
+    let mut out = json!({ "model": chain.name });
+    if let Some((p, sel)) = &sizing.at_point {
+        let s = selection_json(sel);
+        out["friction_force_n"] = json!(p.friction_force_n);
+        out["dwell_angle_deg"] = json!(p.dwell_angle_deg);
+        out["power_speed_ratio_kw_min_per_rev"] = json!(p.power_speed_ratio_kw_min_per_rev);
+        out["driving_moment_nm"] = json!(p.driving_moment_nm);
+        out["selected_motor"] = s["selected_motor"].clone();
+        out["operating_point"] = json!({ "state": chain.operating_point, "screw": p, "selection": s });
+    }
+    out["drives"] = sizing
+        .along_task
+        .iter()
+        .map(|d| {
+            json!({
+                "module": d.module,
+                "drive": d.drive,
+                "transmission": d.transmission,
+                "duty": d.duty,
+                "screw_checks": d.screw,
+                "selection": selection_json(&d.selection),
+            })
+        })
+        .collect();
+    out
+}
+
+/// One line per check of the chosen (or nearest) motor.
+fn choice_text(s: &Selection) -> String {
+    match s.best() {
+        Ok(best) => {
+            let mut t = format!("  selected motor: {} ({:?})\n", best.motor.name, best.fit());
+            for c in &best.checks {
+                t += &format!("    {c}\n");
+            }
+            let others: Vec<String> =
+                s.feasible.iter().skip(1).take(4).map(|c| format!("{} ({:?})", c.motor.name, c.fit())).collect();
+            if !others.is_empty() {
+                t += &format!("  also feasible: {}\n", others.join(", "));
+            }
+            t
+        }
+        Err(no) => format!("  {no}\n"),
+    }
+}
+
+/// `modyn size` as text.
+pub fn chain_text(chain: &Chain, sizing: &ChainSizing) -> String {
+    let mut t = format!("drive sizing of `{}`\n", chain.name);
+    if let Some((p, sel)) = &sizing.at_point {
+        t += &format!(
+            "\nball screw `{}` at the model's [operating_point] (exact dynamics):\n  joint force {:.3} N, guide \
+             friction (eq 30) {:.3} N, axial force F_sb {:.3} N\n  dwell angle (eq 31) {:.3}°, friction angle {:.4}°, \
+             efficiency {:.4}\n  P_m/n_m (eq 32) {:.5e} kW·min/rev, driving moment M_m {:.4} N·m at {:.0} rpm\n",
+            p.module,
+            p.joint_force_n,
+            p.friction_force_n,
+            p.axial_force_n,
+            p.dwell_angle_deg,
+            p.friction_angle_deg,
+            p.forward_efficiency,
+            p.power_speed_ratio_kw_min_per_rev,
+            p.driving_moment_nm,
+            p.motor_speed_rpm
+        );
+        t += &format!("  torque safety factor {}\n", sel.limits.safety_factor);
+        t += &choice_text(sel);
+    }
+    for d in &sizing.along_task {
+        t += &format!(
+            "\ndrive `{}` ({}) along the task: peak {:.4} N·m, RMS {:.4} N·m, peak {:.0} rpm, mean {:.0} rpm, \
+             load inertia at the motor {:.3e} kg·m²\n",
+            d.module,
+            d.drive,
+            d.duty.peak_torque_nm,
+            d.duty.rms_torque_nm,
+            d.duty.peak_speed_rpm(),
+            d.duty.mean_speed_rpm(),
+            d.duty.reflected_inertia_kg_m2
+        );
+        t += &choice_text(&d.selection);
+        if let Some(s) = &d.screw {
+            for (name, check) in s.all() {
+                match check {
+                    Ok(c) => {
+                        let (rel, verdict) = if c.pass { ("within", "pass") } else { ("beyond", "FAIL") };
+                        t += &format!(
+                            "    screw {name}: {:.4} {} {rel} the limit {:.4} {} (margin {:.1} %): {verdict}\n",
+                            c.value,
+                            c.unit,
+                            c.limit,
+                            c.unit,
+                            100.0 * c.margin
+                        );
+                    }
+                    Err(e) => t += &format!("    screw {name}: {e}\n"),
+                }
+            }
+        }
+    }
+    if sizing.at_point.is_none() && sizing.along_task.is_empty() {
+        t += "\nnothing to size: give --task, or a ball-screw drive and an [operating_point] in the model\n";
+    }
+    t
+}
+
+/// The paper's requirement (Table 1's M_m = 1.93 N·m at the chosen motor's 3000 rpm) with the
+/// margin its choice implies: 3.5 / 1.93 = 1.81, taken as 1.8.
+pub const PAPER_SAFETY_FACTOR: f64 = 1.8;
+
+/// The paper's own requirement at its motor's speed.
+fn paper_requirement() -> Requirements {
+    let speed = 3000.0 * std::f64::consts::PI / 30.0;
+    let m = paper000::PRINTED.driving_moment_nm;
+    Requirements {
+        peak_torque_nm: m,
+        rms_torque_nm: m,
+        peak_speed_rad_s: speed,
+        mean_speed_rad_s: Some(speed),
+        load_inertia_kg_m2: None,
+    }
+}
+
+/// A torque–time figure against the motor's rated and peak torque, and the torque–speed path
+/// over its limits.
+fn duty_figures(dir: &Path, d: &DriveDuty, motor: &Motor) -> Result<Vec<String>, ReportError> {
+    let t: Vec<f64> = d.cycle.samples().iter().map(|s| s.t_s).collect();
+    let torque: Vec<f64> = d.cycle.samples().iter().map(|s| s.torque_nm).collect();
+    let rpm: Vec<f64> = d.cycle.samples().iter().map(|s| rad_s_to_rpm(s.speed_rad_s.abs())).collect();
+    let abs_torque: Vec<f64> = torque.iter().map(|x| x.abs()).collect();
+    let ends = [t[0], *t.last().expect("two samples")];
+    let rated = motor.rated_torque_nm.map(|x| [x, x]);
+    let peak = motor.peak_torque_nm.map(|x| [x, x]);
+    let mut series = vec![Series { label: "motor torque", x: &t, y: &torque }];
+    if let Some(r) = &rated {
+        series.push(Series { label: "rated (continuous)", x: &ends, y: r });
+    }
+    if let Some(p) = &peak {
+        series.push(Series { label: "peak", x: &ends, y: p });
+    }
+    let title = format!("{}: motor torque vs {}'s limits", d.module, motor.name);
+    let time = Figure {
+        panels: vec![Panel { title: &title, x_label: "time [s]", y_label: "torque [N·m]", series, equal_axes: false }],
+        width_px: 900,
+        panel_height_px: 380,
+    };
+    // the envelope: rated torque to rated speed, peak torque to the largest speed known
+    let top_speed = motor.max_speed_rad_s.or(motor.rated_speed_rad_s).map(rad_s_to_rpm);
+    let rated_env = match (motor.rated_torque_nm, motor.rated_speed_rad_s) {
+        (Some(tq), Some(w)) => Some(([0.0, rad_s_to_rpm(w), rad_s_to_rpm(w)], [tq, tq, 0.0])),
+        _ => None,
+    };
+    let peak_env = match (motor.peak_torque_nm, top_speed) {
+        (Some(tq), Some(w)) => Some(([0.0, w, w], [tq, tq, 0.0])),
+        _ => None,
+    };
+    let mut series = vec![Series { label: "operating points |T|(n)", x: &rpm, y: &abs_torque }];
+    if let Some((x, y)) = &rated_env {
+        series.push(Series { label: "continuous limit", x, y });
+    }
+    if let Some((x, y)) = &peak_env {
+        series.push(Series { label: "peak limit", x, y });
+    }
+    let title2 = format!("{}: torque–speed points over {}'s limits", d.module, motor.name);
+    let speed = Figure {
+        panels: vec![Panel {
+            title: &title2,
+            x_label: "motor speed [rpm]",
+            y_label: "|torque| [N·m]",
+            series,
+            equal_axes: false,
+        }],
+        width_px: 900,
+        panel_height_px: 380,
+    };
+    let names = [format!("sizing-{}-torque.svg", d.module), format!("sizing-{}-torque-speed.svg", d.module)];
+    write_svg(&dir.join(&names[0]), &time)?;
+    write_svg(&dir.join(&names[1]), &speed)?;
+    Ok(names.to_vec())
+}
+
+/// The report's sizing section for seed 000's arm (the model must carry the ball screw and the
+/// operating point, as `models/trttr-demining.toml` does).
+pub fn section(dir: &Path, chain: &Chain, catalogue: &Catalogue) -> Result<String, ReportError> {
+    let sizing_err = |e: SizingError| ReportError::Task(e.to_string());
+    let (path, _, text) = TASKS
+        .iter()
+        .find(|(_, model, _)| *model == "trttr-demining.toml")
+        .ok_or_else(|| ReportError::Task("no shipped task for trttr-demining".into()))?;
+    let task = crate::sim::task::parse(&SourceFile::from_text(*path, *text), chain)?;
+    let run = inverse(chain, &task, DEFAULT_SAMPLE_DT_S).map_err(|e| ReportError::Task(e.to_string()))?;
+    let limits = Limits::default();
+    let sizing = size_chain(chain, Some(&run), catalogue, &limits).map_err(sizing_err)?;
+    let Some((p, sel)) = &sizing.at_point else {
+        return Err(ReportError::Task("the model has no ball screw or no [operating_point]".into()));
+    };
+    let paper = paper000::implications(&paper000::INPUTS, &[0.90, 0.95, 0.98], &[0.0, 0.5])
+        .map_err(|e| ReportError::Task(e.to_string()))?;
+    let printed = paper000::PRINTED;
+    let mut md = String::from("## Seed 000: sizing the base ball-screw module (eqs 24-32, Table 1)\n\n");
+    md += &format!(
+        "Computed from the printed inputs (g = 9.8 m/s², μ = 0.02): F_f = {:.3} N (printed {}), dwell angle \
+         {:.3}° (printed {}). The printed P_m/n_m = {:.5e} kW·min/rev and M_m = {} N·m do not follow from the \
+         printed inputs: with the weights that eq 29 charges to the horizontal axis, eq 32 gives {:.3e} … {:.3e}; \
+         without them {:.3e} … {:.3e} (η_r 0.90-0.98, v̇1 0-0.5 m/s). The printed ratio would need F_sb/η_r = \
+         {:.1} N (docs/errata.md E000-4 … E000-7).\n\n",
+        paper.friction_force_n,
+        printed.friction_force_n,
+        paper.dwell_angle_deg,
+        printed.dwell_angle_deg,
+        printed.power_speed_ratio_kw_min_per_rev,
+        printed.driving_moment_nm,
+        min_ratio(&paper, paper000::Weights::Included),
+        max_ratio(&paper, paper000::Weights::Included),
+        min_ratio(&paper, paper000::Weights::Excluded),
+        max_ratio(&paper, paper000::Weights::Excluded),
+        paper.implied_force_over_efficiency_n,
+    );
+    let rows = vec![
+        vec!["F_f [N]".into(), format!("{}", printed.friction_force_n), format!("{:.3}", p.friction_force_n)],
+        vec!["dwell angle [°]".into(), format!("{}", printed.dwell_angle_deg), format!("{:.3}", p.dwell_angle_deg)],
+        vec![
+            "P_m/n_m [kW·min/rev]".into(),
+            format!("{:e}", printed.power_speed_ratio_kw_min_per_rev),
+            format!("{:.4e}", p.power_speed_ratio_kw_min_per_rev),
+        ],
+        vec!["M_m [N·m]".into(), format!("{}", printed.driving_moment_nm), format!("{:.4}", p.driving_moment_nm)],
+        vec!["motor speed [rpm]".into(), "3000 (the chosen motor)".into(), format!("{:.0}", p.motor_speed_rpm)],
+    ];
+    md += &format!(
+        "modyn's figures for `{}` at its `[operating_point]` (section 4's, with v̇1 = 0.5 m/s assumed): the axial \
+         force is the exact joint force {:.2} N plus the guides' friction (eq 30 with g = 9.81), no weights on the \
+         horizontal axis.\n\n",
+        chain.name, p.joint_force_n
+    );
+    md += &super::table::markdown(&["quantity", "paper (Table 1)", "modyn (exact model)"], &rows);
+    let paper_sel = select(catalogue, &paper_requirement(), &Limits { safety_factor: PAPER_SAFETY_FACTOR, ..limits })
+        .map_err(|e| ReportError::Task(e.to_string()))?;
+    let verdict = |s: &Selection, name: &str| match s.feasible.iter().find(|c| c.motor.name.contains(name)) {
+        Some(c) => format!("acceptable ({:?})", c.fit()),
+        None => "not acceptable".into(),
+    };
+    md += &format!(
+        "\n**Motor for the paper's requirement** (M_m = 1.93 N·m at 3000 rpm, safety factor {PAPER_SAFETY_FACTOR} \
+         = the paper's 3.5 / 1.93): the Siemens 1FT6061 is {}; the catalogue's best choice is {}.\n\n",
+        verdict(&paper_sel, "1FT6061"),
+        paper_sel.best().map(|c| format!("`{}`", c.motor.name)).unwrap_or_else(|e| e.to_string())
+    );
+    md += &smaller_motor(catalogue, &paper_sel, &limits)?;
+    md += &format!(
+        "**Motor for modyn's requirement** at the operating point ({:.3} N·m at {:.0} rpm, safety factor {}): {}.\n\n",
+        p.driving_moment_nm,
+        p.motor_speed_rpm,
+        limits.safety_factor,
+        sel.best()
+            .map(|c| format!("`{}` (lightest that passes every check)", c.motor.name))
+            .unwrap_or_else(|e| e.to_string())
+    );
+    md += "### Drives along `tasks/trttr-demining.toml`\n\n";
+    let mut rows = Vec::new();
+    let mut figures = String::new();
+    for d in &sizing.along_task {
+        let choice = d.selection.best().map(|c| c.motor).ok();
+        rows.push(vec![
+            format!("`{}` ({})", d.module, d.drive),
+            format!("{:.3}", d.duty.peak_torque_nm),
+            format!("{:.3}", d.duty.rms_torque_nm),
+            format!("{:.0}", d.duty.peak_speed_rpm()),
+            format!("{:.2e}", d.duty.reflected_inertia_kg_m2),
+            choice.map_or_else(|| "none".into(), |m| format!("`{}`", m.name)),
+        ]);
+        if let Some(m) = choice {
+            for f in duty_figures(dir, d, m)? {
+                figures += &format!("![{f}]({f})\n\n");
+            }
+        }
+    }
+    md += &super::table::markdown(
+        &["drive", "peak torque [N·m]", "RMS torque [N·m]", "peak speed [rpm]", "load inertia [kg·m²]", "motor"],
+        &rows,
+    );
+    md.push('\n');
+    md += &figures;
+    Ok(md)
+}
+
+/// Which lighter motor than the paper's would also meet the paper's requirement: at its safety
+/// factor if one does, else at the bare requirement (factor 1).
+fn smaller_motor(catalogue: &Catalogue, paper_sel: &Selection, limits: &Limits) -> Result<String, ReportError> {
+    let chosen = catalogue.motors.iter().find(|m| m.name.contains("1FT6061")).and_then(|m| m.mass_kg);
+    let lighter = |s: &Selection| -> Option<String> {
+        s.feasible
+            .iter()
+            .filter(|c| c.fit() == crate::sizing::selection::Fit::Verified)
+            .find(|c| matches!((c.motor.mass_kg, chosen), (Some(m), Some(c0)) if m < c0))
+            .map(|c| format!("`{}` ({} kg)", c.motor.name, c.motor.mass_kg.unwrap_or(f64::NAN)))
+    };
+    if let Some(name) = lighter(paper_sel) {
+        return Ok(format!("A lighter motor that also passes every check at that factor: {name}.\n\n"));
+    }
+    let bare = select(catalogue, &paper_requirement(), &Limits { safety_factor: 1.0, ..*limits })
+        .map_err(|e| ReportError::Task(e.to_string()))?;
+    Ok(match lighter(&bare) {
+        Some(name) => format!(
+            "No lighter catalogue motor passes every check at factor {PAPER_SAFETY_FACTOR}; at the bare 1.93 N·m \
+             (factor 1) {name} would also do.\n\n"
+        ),
+        None => "No lighter catalogue motor meets the paper's requirement.\n\n".into(),
+    })
+}
+
+fn ratios(p: &paper000::Implications, w: paper000::Weights) -> impl Iterator<Item = f64> + '_ {
+    p.evaluations.iter().filter(move |e| e.weights == w).map(|e| e.power_speed_ratio_kw_min_per_rev)
+}
+
+fn min_ratio(p: &paper000::Implications, w: paper000::Weights) -> f64 {
+    ratios(p, w).fold(f64::INFINITY, f64::min)
+}
+
+fn max_ratio(p: &paper000::Implications, w: paper000::Weights) -> f64 {
+    ratios(p, w).fold(f64::NEG_INFINITY, f64::max)
+}
