@@ -11,6 +11,7 @@ use toml::Spanned;
 
 use super::chain::{Body, Chain, ChainModule, JointKind, inertia_problem};
 use super::drive_file::{DriveFile, drive};
+use super::traction_file::{TractionFile, WallPressFile, traction, wall_press};
 use super::vehicle::{Module, Vehicle, WheelEnergy, Wheels};
 use crate::source::{InputError, LoadError, SourceFile};
 
@@ -65,6 +66,8 @@ struct VehicleFile {
     base: ModuleFile,
     trailer: ModuleFile,
     wheels: WheelsFile,
+    wall_press: Option<WallPressFile>,
+    traction: Option<TractionFile>,
 }
 
 #[derive(Deserialize)]
@@ -171,6 +174,8 @@ fn vehicle(source: &SourceFile) -> Result<(Vehicle, Vec<Warning>), InputError> {
         trailer,
         wheels,
         wheel_energy: file.wheel_energy.unwrap_or(WheelEnergy::Inertia),
+        wall_press: file.wall_press.as_ref().map(|w| wall_press(source, w)).transpose()?,
+        traction: file.traction.as_ref().map(|t| traction(source, t)).transpose()?,
     };
     Ok((vehicle, warnings))
 }

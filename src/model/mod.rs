@@ -5,8 +5,11 @@ pub mod chain;
 pub mod drive;
 mod drive_file;
 pub mod file;
+pub mod traction;
+mod traction_file;
 pub mod vehicle;
 
 pub use chain::{Body, Chain, ChainModule, JointKind};
 pub use file::{Model, Warning, load, parse};
+pub use traction::{DrivenWheels, TractionSetup, WallPress};
 pub use vehicle::{Module, SINGULARITY_MARGIN, Vehicle, WheelEnergy, Wheels};

@@ -5,6 +5,8 @@
 //! at `joint_to_axle_m` from the joint (L1 for the base, L2 for the trailer). The wheels do not
 //! slip sideways nor along their rolling direction (eqs 1, 8, 9).
 
+use super::traction::{TractionSetup, WallPress};
+
 /// Relative distance from the singular configuration L2 + L1 cos θ = 0 below which the
 /// reduced model is refused: there the constraint Jacobian's entries grow like 1 / (L2 + L1 cos θ)
 /// and at 1e-6 they are already a million times their size at θ = 0.
@@ -60,6 +62,10 @@ pub struct Vehicle {
     pub wheels: Wheels,
     /// Which wheel kinetic-energy term to use.
     pub wheel_energy: WheelEnergy,
+    /// The legs' spring wall press (`[wall_press]`), for traction in pipes.
+    pub wall_press: Option<WallPress>,
+    /// Wheel-wall contact, motion and motors (`[traction]`), for traction in pipes.
+    pub traction: Option<TractionSetup>,
 }
 
 impl Vehicle {

@@ -50,6 +50,7 @@
 use std::f64::consts::FRAC_PI_2;
 
 use crate::model::Vehicle;
+pub use crate::model::traction::{DrivenWheels, TractionSetup, WallPress};
 
 /// Standard acceleration of gravity g_n [m/s²] (CGPM 1901; ISO 80000-3).
 pub const STANDARD_GRAVITY_M_S2: f64 = 9.80665;
@@ -103,30 +104,6 @@ fn incline_deg_to_rad(incline_deg: f64) -> f64 {
 // ---------------------------------------------------------------------------------------------
 // Wall press (section 3.3)
 // ---------------------------------------------------------------------------------------------
-
-/// One leg's spring wall press (section 3.3): the lever-rod-slider linkage described in the
-/// module docs. Build it, then call [`WallPress::validate`]; the other methods assume a valid
-/// press.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct WallPress {
-    /// k: spring stiffness [N/m].
-    pub spring_stiffness_n_per_m: f64,
-    /// x: spring compression from its free length at the operating point — the preload the
-    /// lead screw sets plus the deflection the pipe imposes [m].
-    pub spring_compression_m: f64,
-    /// L1 of section 3.3: arm pivot O to the rod joint A [m]. Not the vehicle's L1
-    /// (joint to axle); the paper uses the same symbol for both.
-    pub pivot_to_rod_joint_m: f64,
-    /// L2 of section 3.3: rod joint A to the wheel axle W, along the arm [m].
-    pub rod_joint_to_wheel_m: f64,
-    /// α: angle of the arm from the pipe axis [rad], 0 < α < π/2.
-    pub arm_angle_rad: f64,
-    /// β: angle of the rod from the pipe axis [rad], 0 < β < π/2.
-    pub rod_angle_rad: f64,
-    /// μ of section 3.3's c: friction coefficient of the slider in its guide [1]. Not the
-    /// wheel-wall μ of eqs 29-31; the paper uses one symbol for both.
-    pub slider_friction_coefficient: f64,
-}
 
 impl WallPress {
     /// Checks every field against its physical range; the error names the first offender.
@@ -273,18 +250,6 @@ impl TractionRobot {
     }
 }
 
-/// Which wheels the motors drive.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum DrivenWheels {
-    /// Every wheel of both modules.
-    All,
-    /// The base module's wheels only.
-    Base,
-    /// The trailer module's wheels only.
-    Trailer,
-}
-
 impl DrivenWheels {
     /// Whether the base and the trailer module are driven.
     fn modules(self) -> [bool; 2] {
@@ -338,6 +303,19 @@ impl TractionConditions {
             self.gravity_m_s2 > 0.0 && self.gravity_m_s2.is_finite(),
             "a finite magnitude > 0 m/s²",
         )
+    }
+}
+
+impl TractionSetup {
+    /// These settings as [`TractionConditions`], under standard gravity g_n.
+    pub fn conditions(&self) -> TractionConditions {
+        TractionConditions {
+            friction_coefficient: self.friction_coefficient,
+            rolling_resistance_coefficient: self.rolling_resistance_coefficient,
+            acceleration_m_s2: self.acceleration_m_s2,
+            gravity_m_s2: STANDARD_GRAVITY_M_S2,
+            driven: self.driven,
+        }
     }
 }
 

@@ -1,0 +1,256 @@
+//! The `[wall_press]` and `[traction]` tables of a vehicle file: their schema and validation,
+//! with the file, line, key and value in every complaint.
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use super::file::{Expect, checked};
+use super::traction::{DrivenWheels, TractionSetup, WallPress};
+use crate::source::{InputError, SourceFile};
+
+/// `[wall_press]` as written.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct WallPressFile {
+    spring_stiffness_n_per_m: Spanned<f64>,
+    spring_compression_m: Spanned<f64>,
+    pivot_to_rod_joint_m: Spanned<f64>,
+    rod_joint_to_wheel_m: Spanned<f64>,
+    arm_angle_deg: Spanned<f64>,
+    rod_angle_deg: Spanned<f64>,
+    slider_friction_coefficient: Spanned<f64>,
+}
+
+/// `[traction]` as written.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct TractionFile {
+    friction_coefficient: Spanned<f64>,
+    rolling_resistance_coefficient: Spanned<f64>,
+    acceleration_m_s2: Option<Spanned<f64>>,
+    driven: Option<Spanned<String>>,
+    max_wheel_torque_nm: Spanned<f64>,
+}
+
+/// A finite number for which `ok` holds; otherwise an error expecting `expected`.
+fn bounded(
+    source: &SourceFile,
+    key: &str,
+    value: &Spanned<f64>,
+    ok: impl Fn(f64) -> bool,
+    expected: &str,
+) -> Result<f64, InputError> {
+    let v = *value.get_ref();
+    if v.is_finite() && ok(v) {
+        Ok(v)
+    } else {
+        Err(source.value_error(value.span(), key, format!("expected {expected}")))
+    }
+}
+
+/// An angle strictly between 0° and 90°, in radians.
+fn acute_angle_rad(source: &SourceFile, key: &str, value: &Spanned<f64>, what: &str) -> Result<f64, InputError> {
+    let deg = bounded(source, key, value, |v| v > 0.0 && v < 90.0, &format!("an angle 0 < {what} < 90 [deg]"))?;
+    Ok(deg.to_radians())
+}
+
+/// Validates `[wall_press]`.
+pub(crate) fn wall_press(source: &SourceFile, file: &WallPressFile) -> Result<WallPress, InputError> {
+    let key = |field: &str| format!("wall_press.{field}");
+    Ok(WallPress {
+        spring_stiffness_n_per_m: checked(
+            source,
+            &key("spring_stiffness_n_per_m"),
+            "spring stiffness [N/m]",
+            &file.spring_stiffness_n_per_m,
+            Expect::Positive,
+        )?,
+        spring_compression_m: checked(
+            source,
+            &key("spring_compression_m"),
+            "spring compression [m]",
+            &file.spring_compression_m,
+            Expect::NonNegative,
+        )?,
+        pivot_to_rod_joint_m: checked(
+            source,
+            &key("pivot_to_rod_joint_m"),
+            "length [m] (arm pivot to rod joint)",
+            &file.pivot_to_rod_joint_m,
+            Expect::Positive,
+        )?,
+        rod_joint_to_wheel_m: checked(
+            source,
+            &key("rod_joint_to_wheel_m"),
+            "length [m] (rod joint to wheel axle)",
+            &file.rod_joint_to_wheel_m,
+            Expect::NonNegative,
+        )?,
+        arm_angle_rad: acute_angle_rad(source, &key("arm_angle_deg"), &file.arm_angle_deg, "α")?,
+        rod_angle_rad: acute_angle_rad(source, &key("rod_angle_deg"), &file.rod_angle_deg, "β")?,
+        slider_friction_coefficient: checked(
+            source,
+            &key("slider_friction_coefficient"),
+            "friction coefficient",
+            &file.slider_friction_coefficient,
+            Expect::NonNegative,
+        )?,
+    })
+}
+
+/// Validates `[traction]`.
+pub(crate) fn traction(source: &SourceFile, file: &TractionFile) -> Result<TractionSetup, InputError> {
+    let key = |field: &str| format!("traction.{field}");
+    let driven = match &file.driven {
+        None => DrivenWheels::All,
+        Some(v) => DrivenWheels::ALL.into_iter().find(|d| d.name() == v.get_ref()).ok_or_else(|| {
+            let names: Vec<String> = DrivenWheels::ALL.iter().map(|d| format!("\"{}\"", d.name())).collect();
+            source.value_error(v.span(), &key("driven"), format!("expected one of {}", names.join(", ")))
+        })?,
+    };
+    Ok(TractionSetup {
+        friction_coefficient: checked(
+            source,
+            &key("friction_coefficient"),
+            "friction coefficient",
+            &file.friction_coefficient,
+            Expect::NonNegative,
+        )?,
+        rolling_resistance_coefficient: bounded(
+            source,
+            &key("rolling_resistance_coefficient"),
+            &file.rolling_resistance_coefficient,
+            |v| (0.0..1.0).contains(&v),
+            "a rolling-resistance coefficient 0 <= C_rr < 1 (a ratio, not a percentage)",
+        )?,
+        acceleration_m_s2: match &file.acceleration_m_s2 {
+            None => 0.0,
+            Some(a) => checked(
+                source,
+                &key("acceleration_m_s2"),
+                "uphill acceleration [m/s²] (deceleration needs less traction: use 0)",
+                a,
+                Expect::NonNegative,
+            )?,
+        },
+        driven,
+        max_wheel_torque_nm: checked(
+            source,
+            &key("max_wheel_torque_nm"),
+            "torque [N·m] per driven wheel",
+            &file.max_wheel_torque_nm,
+            Expect::Positive,
+        )?,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::model::file::{Model, builtin, parse};
+    use crate::model::{DrivenWheels, TractionSetup, WallPress};
+    use crate::source::{InputError, SourceFile};
+
+    fn parse_shipped_with(from: &str, to: &str) -> Result<Model, InputError> {
+        let text = builtin::ARTICULATED_INSPECTION.replacen(from, to, 1);
+        assert_ne!(text, builtin::ARTICULATED_INSPECTION, "`{from}` is not in the shipped model");
+        parse(&SourceFile::from_text("m.toml", text)).map(|(m, _)| m)
+    }
+
+    #[test]
+    fn shipped_model_has_both_tables() {
+        let v = builtin::articulated_inspection();
+        assert_eq!(
+            v.wall_press,
+            Some(WallPress {
+                spring_stiffness_n_per_m: 4000.0,
+                spring_compression_m: 0.02,
+                pivot_to_rod_joint_m: 0.04,
+                rod_joint_to_wheel_m: 0.06,
+                arm_angle_rad: 30f64.to_radians(),
+                rod_angle_rad: 40f64.to_radians(),
+                slider_friction_coefficient: 0.1,
+            })
+        );
+        assert_eq!(
+            v.traction,
+            Some(TractionSetup {
+                friction_coefficient: 0.5,
+                rolling_resistance_coefficient: 0.05,
+                acceleration_m_s2: 0.0,
+                driven: DrivenWheels::All,
+                max_wheel_torque_nm: 3.92,
+            })
+        );
+    }
+
+    #[test]
+    fn both_tables_are_optional_and_defaults_apply() {
+        let text = builtin::ARTICULATED_INSPECTION;
+        let cut = text.find("\n# Wall press").unwrap();
+        let Ok((Model::Vehicle(v), _)) = parse(&SourceFile::from_text("m.toml", &text[..cut])) else { panic!() };
+        assert_eq!((v.wall_press, v.traction), (None, None));
+        let Model::Vehicle(v) = parse_shipped_with("acceleration_m_s2 = 0.0", "").unwrap() else { panic!() };
+        assert_eq!(v.traction.unwrap().acceleration_m_s2, 0.0);
+        let Model::Vehicle(v) = parse_shipped_with("driven = \"all\"", "driven = \"trailer\"").unwrap() else {
+            panic!()
+        };
+        assert_eq!(v.traction.unwrap().driven, DrivenWheels::Trailer);
+    }
+
+    #[test]
+    fn bad_values_name_key_value_and_line() {
+        let cases = [
+            ("arm_angle_deg = 30.0", "arm_angle_deg = 90.0", "wall_press.arm_angle_deg", "0 < α < 90"),
+            ("rod_angle_deg = 40.0", "rod_angle_deg = 0.0", "wall_press.rod_angle_deg", "0 < β < 90"),
+            (
+                "spring_stiffness_n_per_m = 4000.0",
+                "spring_stiffness_n_per_m = 0.0",
+                "wall_press.spring_stiffness_n_per_m",
+                "positive",
+            ),
+            (
+                "spring_compression_m = 0.02",
+                "spring_compression_m = -0.02",
+                "wall_press.spring_compression_m",
+                "non-negative",
+            ),
+            (
+                "slider_friction_coefficient = 0.1",
+                "slider_friction_coefficient = nan",
+                "wall_press.slider_friction_coefficient",
+                "finite",
+            ),
+            (
+                "friction_coefficient = 0.5",
+                "friction_coefficient = -0.5",
+                "traction.friction_coefficient",
+                "non-negative",
+            ),
+            (
+                "rolling_resistance_coefficient = 0.05",
+                "rolling_resistance_coefficient = 5.0",
+                "traction.rolling_resistance_coefficient",
+                "not a percentage",
+            ),
+            ("acceleration_m_s2 = 0.0", "acceleration_m_s2 = -1.0", "traction.acceleration_m_s2", "non-negative"),
+            ("driven = \"all\"", "driven = \"front\"", "traction.driven", "\"all\", \"base\", \"trailer\""),
+            ("max_wheel_torque_nm = 3.92", "max_wheel_torque_nm = 0.0", "traction.max_wheel_torque_nm", "positive"),
+        ];
+        for (from, to, key, expected) in cases {
+            let err = parse_shipped_with(from, to).unwrap_err();
+            assert_eq!(err.key.as_deref(), Some(key), "{err}");
+            assert_eq!(err.value.as_deref(), Some(to.split(" = ").nth(1).unwrap()), "{err}");
+            assert!(err.message.contains(expected), "{err}");
+            let text = builtin::ARTICULATED_INSPECTION.replacen(from, to, 1);
+            assert_eq!(err.location.line, text.lines().position(|l| l.starts_with(to)).unwrap() + 1, "{err}");
+        }
+    }
+
+    #[test]
+    fn unknown_and_missing_keys_are_named() {
+        let err = parse_shipped_with("[traction]", "[traction]\nfriction = 0.5").unwrap_err();
+        assert_eq!(err.key.as_deref(), Some("traction.friction"), "{err}");
+        let err = parse_shipped_with("rod_angle_deg = 40.0", "").unwrap_err();
+        assert!(err.message.contains("rod_angle_deg") && err.key.as_deref() == Some("wall_press"), "{err}");
+    }
+}
