@@ -5,6 +5,7 @@ pub mod inverse;
 pub mod paper000;
 pub mod plot;
 pub mod table;
+pub mod traction;
 pub mod vehicle;
 
 use std::path::{Path, PathBuf};
@@ -19,6 +20,7 @@ pub fn write_report(dir: &Path, vehicle: &Vehicle) -> Result<PathBuf, vehicle::R
          `docs/errata.md` says why.\n\n",
     );
     md += &vehicle::cases_section(dir, vehicle)?;
+    md += &traction::section(dir, vehicle)?;
     md += &paper000::section(dir, &crate::model::file::builtin::trttr_demining())?;
     let index = dir.join("index.md");
     crate::io::write_atomic(&index, md.as_bytes())?;

@@ -27,14 +27,50 @@ pub fn text_matrix(m: &DMatrix<f64>, rows: &[&str], cols: &[&str]) -> String {
     out
 }
 
+/// A number for a table: 0 as "0", 4 decimals from 1e-3 to 1e5, else 4 significant digits in
+/// scientific notation.
+pub fn fmt(x: f64) -> String {
+    if x == 0.0 {
+        "0".into()
+    } else if (1e-3..1e5).contains(&x.abs()) {
+        format!("{x:.4}")
+    } else {
+        format!("{x:.3e}")
+    }
+}
+
 /// A CSV document: a header line, then one line per row, numbers in shortest round-trip form.
 pub fn csv<const N: usize>(columns: &[&str; N], rows: impl Iterator<Item = [f64; N]>) -> String {
+    csv_optional(columns, rows.map(|r| r.map(Some)))
+}
+
+/// [`csv`] with missing values: `None` is an empty field.
+pub fn csv_optional<const N: usize>(columns: &[&str; N], rows: impl Iterator<Item = [Option<f64>; N]>) -> String {
     let mut out = columns.join(",");
     out.push('\n');
     for row in rows {
-        let line: Vec<String> = row.iter().map(f64::to_string).collect();
+        let line: Vec<String> = row.iter().map(|x| x.map(|x| x.to_string()).unwrap_or_default()).collect();
         out += &line.join(",");
         out.push('\n');
+    }
+    out
+}
+
+/// An aligned text table: a header line, a rule, one line per row, columns right-aligned.
+pub fn text_table(header: &[&str], rows: &[Vec<String>]) -> String {
+    let width = |j: usize| {
+        let cells = rows.iter().filter_map(|r| r.get(j)).map(|c| c.chars().count());
+        cells.chain([header[j].chars().count()]).max().unwrap_or(0)
+    };
+    let widths: Vec<usize> = (0..header.len()).map(width).collect();
+    let line = |cells: &mut dyn Iterator<Item = &str>| {
+        let padded: Vec<String> = cells.zip(&widths).map(|(c, w)| format!("{c:>w$}")).collect();
+        padded.join("  ") + "\n"
+    };
+    let mut out = line(&mut header.iter().copied());
+    out += &(widths.iter().map(|w| "-".repeat(*w)).collect::<Vec<_>>().join("  ") + "\n");
+    for r in rows {
+        out += &line(&mut r.iter().map(String::as_str));
     }
     out
 }

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use nalgebra::SVector;
 
 use super::plot::{Figure, Panel, PlotError, Series, write_figures};
-use super::table::{csv, markdown};
+use super::table::{csv, fmt, markdown};
 use crate::dynamics::vehicle::trailer_position;
 use crate::model::{Vehicle, WheelEnergy};
 use crate::sim::integrator::Tolerances;
@@ -191,20 +191,13 @@ pub enum ReportError {
     /// A file could not be written.
     #[error(transparent)]
     Output(#[from] crate::io::OutputError),
+    /// The traction calculation refused a built-in model's values.
+    #[error("traction: {0}")]
+    Traction(#[from] crate::sizing::traction::TractionError),
 }
 
 /// Tolerances of the tight-tolerance energy audit in the report.
 const AUDIT_TOLERANCES: Tolerances = Tolerances { rtol: 1e-10, atol: 1e-12 };
-
-fn fmt(x: f64) -> String {
-    if x == 0.0 {
-        "0".into()
-    } else if (1e-3..1e5).contains(&x.abs()) {
-        format!("{x:.4}")
-    } else {
-        format!("{x:.3e}")
-    }
-}
 
 /// Runs seed 001's four cases on `vehicle` with both wheel-energy terms, writes CSVs and plots
 /// into `dir`, and returns the Markdown section (image links relative to `dir`).
