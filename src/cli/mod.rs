@@ -6,6 +6,7 @@ mod eom;
 mod inverse;
 mod report;
 mod simulate;
+mod traction;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -80,6 +81,17 @@ pub enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Wheel traction and wall press of the center-articulated vehicle in a pipe inclined at γ
+    /// (seed 001, section 3.3): the least press force per leg, the torque per driven wheel, and
+    /// the steepest climbable inclination. Needs the model's `[wall_press]` table and its
+    /// `[traction]` table (or the flags --friction, --rolling-resistance, --max-wheel-torque-nm).
+    Traction {
+        /// Model file (TOML, kind = "center-articulated").
+        model: PathBuf,
+        /// Inclination, conditions and output format.
+        #[command(flatten)]
+        flags: traction::Flags,
+    },
     /// Run everything on the built-in models and write a report.
     Report {
         /// Output directory.
@@ -122,6 +134,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Command::Inverse { model, task, sample_dt_s, format, out } => {
             inverse::run(&model, &task, sample_dt_s, format, out.as_deref())
         }
+        Command::Traction { model, flags } => traction::run(&model, &flags),
         Command::Report { out } => report::run(&out),
     }
 }
