@@ -195,6 +195,8 @@ fn report_writes_an_index_with_the_four_cases() {
         assert!(index.contains(&format!("case{n}-trajectory.svg")));
         assert!(dir.path().join(format!("case{n}-inertia.csv")).is_file());
     }
+    assert!(index.contains("traction.svg") && index.contains("Steepest climbable inclination"));
+    assert!(dir.path().join("traction.csv").is_file() && dir.path().join("traction.svg").is_file());
 }
 
 #[test]
