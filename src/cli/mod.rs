@@ -7,6 +7,7 @@ mod inverse;
 mod report;
 mod simulate;
 mod size;
+mod traction;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -102,6 +103,17 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = TextOrJson::Text)]
         format: TextOrJson,
     },
+    /// Wheel traction and wall press of the center-articulated vehicle in a pipe inclined at γ
+    /// (seed 001, section 3.3): the least press force per leg, the torque per driven wheel, and
+    /// the steepest climbable inclination. Needs the model's `[wall_press]` table and its
+    /// `[traction]` table (or the flags --friction, --rolling-resistance, --max-wheel-torque-nm).
+    Traction {
+        /// Model file (TOML, kind = "center-articulated").
+        model: PathBuf,
+        /// Inclination, conditions and output format.
+        #[command(flatten)]
+        flags: traction::Flags,
+    },
     /// Run everything on the built-in models and write a report.
     Report {
         /// Output directory.
@@ -154,6 +166,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 format,
             })
         }
+        Command::Traction { model, flags } => traction::run(&model, &flags),
         Command::Report { out } => report::run(&out),
     }
 }

@@ -6,6 +6,7 @@ pub mod paper000;
 pub mod plot;
 pub mod sizing;
 pub mod table;
+pub mod traction;
 pub mod vehicle;
 
 use std::path::{Path, PathBuf};
@@ -20,6 +21,7 @@ pub fn write_report(dir: &Path, vehicle: &Vehicle) -> Result<PathBuf, vehicle::R
          `docs/errata.md` says why.\n\n",
     );
     md += &vehicle::cases_section(dir, vehicle)?;
+    md += &traction::section(dir, vehicle)?;
     let trttr = crate::model::file::builtin::trttr_demining();
     md += &paper000::section(dir, &trttr)?;
     md += &sizing::section(dir, &trttr, &crate::sizing::catalogue::builtin())?;
