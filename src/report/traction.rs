@@ -8,6 +8,8 @@ use super::plot::{Figure, Panel, PlotError, Series, write_svg};
 use super::table::{csv_optional, fmt, markdown};
 use super::vehicle::ReportError;
 use crate::model::Vehicle;
+use crate::sizing::catalogue::Catalogue;
+use crate::sizing::selection::{Limits, Requirements, select};
 use crate::sizing::traction::{
     InclineLimit, Limit, TractionConditions, TractionRobot, TractionRow, TractionTable, WallPress,
     paper_001_vertical_pipe, traction_row, traction_table,
@@ -328,8 +330,42 @@ pub fn section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportError> {
     md += &format!("\n{LEGEND}\n\n{}\n\n", steepest_sentence(&table));
     let vertical = table.rows.last().expect("the table ends at 90°");
     md += &format!("{}\n\n", vertical_pipe_sentences(vertical));
+    if let Some(torque) = vertical.min_press_wheel_torque_nm {
+        md += &wheel_motor_sentence(torque, &crate::sizing::catalogue::builtin())?;
+    }
     md += "![traction.svg](traction.svg)\n\nEvery 5°: [traction.csv](traction.csv).\n\n";
     Ok(md)
+}
+
+/// A wheel motor from the catalogue for `torque_nm` per wheel held (peak = RMS), with the
+/// default safety factor, and how the paper's own servo fares. No speed requirement: the paper
+/// gives no design speed.
+fn wheel_motor_sentence(torque_nm: f64, catalogue: &Catalogue) -> Result<String, ReportError> {
+    let requirements = Requirements {
+        peak_torque_nm: torque_nm,
+        rms_torque_nm: torque_nm,
+        peak_speed_rad_s: 0.0,
+        mean_speed_rad_s: None,
+        load_inertia_kg_m2: None,
+    };
+    let limits = Limits::default();
+    let sel = select(catalogue, &requirements, &limits).map_err(|e| ReportError::Task(e.to_string()))?;
+    let best = match sel.best() {
+        Ok(c) => format!("the lightest that passes every check is `{}` ({:?})", c.motor.name, c.fit()),
+        Err(no) => no.to_string(),
+    };
+    let paper = sel
+        .feasible
+        .iter()
+        .chain(&sel.rejected)
+        .find(|c| c.motor.name.contains("40 kg"))
+        .map(|c| format!("; the paper's Waveshare 40 kg·cm servo: {:?}", c.fit()))
+        .unwrap_or_default();
+    Ok(format!(
+        "**Wheel motor** for the vertical pipe ({torque_nm:.3} N·m per wheel held, safety factor {}; no speed \
+         requirement, as the paper gives no design speed): {best}{paper}.\n\n",
+        limits.safety_factor
+    ))
 }
 
 #[cfg(test)]
