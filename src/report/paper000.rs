@@ -28,10 +28,10 @@ pub struct Row {
     pub paper: f64,
 }
 
-/// Evaluates eq 23 as printed with the model's masses, l3, and J_Δ1^(2), J_Δ1^(3) (the first two
+/// Evaluates eq 23 as printed (its first row: eq 29's left-hand side plus the weights) with the model's masses, l3, and J_Δ1^(2), J_Δ1^(3) (the first two
 /// rotation modules' inertias about the vertical). At this operating point q̇2 = v̇3 = 0, so
 /// the terms in l4, l5, J4, J5 vanish and need no value.
-fn eq23(c: &Chain, p: &ChainState) -> [f64; 5] {
+pub(crate) fn eq23(c: &Chain, p: &ChainState) -> [f64; 5] {
     let m: Vec<f64> = c.modules.iter().map(|m| m.body.mass_kg).collect();
     let l3 = c.modules[2].placement_m.y;
     let (j2, j3) = (c.modules[1].body.inertia_kg_m2[(2, 2)], c.modules[2].body.inertia_kg_m2[(2, 2)]);

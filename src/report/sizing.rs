@@ -8,12 +8,15 @@ use serde_json::{Value, json};
 
 use super::plot::{Figure, Panel, Series, write_svg};
 use super::vehicle::ReportError;
-use crate::model::Chain;
-use crate::sim::inverse::{DEFAULT_SAMPLE_DT_S, inverse};
+use crate::model::drive::Drive;
+use crate::model::{Chain, ChainState};
+use crate::sim::inverse::{DEFAULT_SAMPLE_DT_S, InverseRun, inverse};
 use crate::sim::task::builtin::TASKS;
 use crate::sizing::ball_screw::paper000;
 use crate::sizing::catalogue::{Catalogue, Motor, rad_s_to_rpm};
-use crate::sizing::chain::{DriveDuty, ScrewAtState, SizingError, drives_along, screw_at_state, select_at_state};
+use crate::sizing::chain::{
+    DriveDuty, ScrewAtState, SizingError, drives_along, guide_friction_n, motion_sign, screw_at_state, select_at_state,
+};
 use crate::sizing::selection::{Candidate, Limits, Requirements, Selection, select};
 use crate::source::SourceFile;
 
@@ -29,7 +32,7 @@ pub struct ChainSizing<'c> {
 /// Sizes `chain`'s drives: at its operating point, and along `run` if given.
 pub fn size_chain<'c>(
     chain: &Chain,
-    run: Option<&crate::sim::inverse::InverseRun>,
+    run: Option<&InverseRun>,
     catalogue: &'c Catalogue,
     limits: &Limits,
 ) -> Result<ChainSizing<'c>, SizingError> {
@@ -330,6 +333,7 @@ pub fn section(dir: &Path, chain: &Chain, catalogue: &Catalogue) -> Result<Strin
             .map(|c| format!("`{}` (lightest that passes every check)", c.motor.name))
             .unwrap_or_else(|e| e.to_string())
     );
+    md += &base_force_figure(dir, chain, &run)?;
     md += "### Drives along `tasks/trttr-demining.toml`\n\n";
     let mut rows = Vec::new();
     let mut figures = String::new();
@@ -381,6 +385,51 @@ fn smaller_motor(catalogue: &Catalogue, paper_sel: &Selection, limits: &Limits) 
         ),
         None => "No lighter catalogue motor meets the paper's requirement.\n\n".into(),
     })
+}
+
+/// The base screw's axial force along the task: the exact joint force plus the guides' friction,
+/// beside eq 29's F_sb (eq 23's first row with the weights, plus F_f), as a plot.
+fn base_force_figure(dir: &Path, chain: &Chain, run: &InverseRun) -> Result<String, ReportError> {
+    let Some(Drive::BallScrew { guide_friction, .. }) = chain.modules[0].drive else {
+        return Ok(String::new());
+    };
+    let friction = guide_friction_n(chain, 0, guide_friction);
+    let base = &run.modules[0];
+    let exact: Vec<f64> =
+        base.force.iter().zip(&base.velocity).map(|(&f, &v)| f + friction * motion_sign(v, f)).collect();
+    let mut state = ChainState::zero(chain.dof());
+    let paper: Vec<f64> = (0..run.t_s.len())
+        .map(|k| {
+            for (i, m) in run.modules.iter().enumerate() {
+                (state.q[i], state.qd[i], state.qdd[i]) = (m.position[k], m.velocity[k], m.acceleration[k]);
+            }
+            super::paper000::eq23(chain, &state)[0] + paper000::INPUTS.guide_friction_n()
+        })
+        .collect();
+    let figure = Figure {
+        panels: vec![Panel {
+            title: "base screw: axial force along the task, exact model vs eq 29",
+            x_label: "time [s]",
+            y_label: "axial force F_sb [N]",
+            series: vec![
+                Series { label: "exact: τ1 + F_f sign(v̇1)", x: &run.t_s, y: &exact },
+                Series { label: "eq 29 as printed", x: &run.t_s, y: &paper },
+            ],
+            equal_axes: false,
+        }],
+        width_px: 900,
+        panel_height_px: 380,
+    };
+    write_svg(&dir.join("sizing-base-force.svg"), &figure)?;
+    let peak = |x: &[f64]| x.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    Ok(format!(
+        "Along the task the exact axial force peaks at {:.1} N; eq 29 as printed asks for {:.1} N, almost all of it \
+         the weights (Σ m g = {:.1} N) that a horizontal axis does not carry (E000-2).\n\n\
+         ![sizing-base-force.svg](sizing-base-force.svg)\n\n",
+        peak(&exact),
+        peak(&paper),
+        chain.total_mass_kg() * paper000::INPUTS.g_m_s2
+    ))
 }
 
 fn ratios(p: &paper000::Implications, w: paper000::Weights) -> impl Iterator<Item = f64> + '_ {

@@ -100,7 +100,7 @@ pub fn transmission_of(chain: &Chain, i: usize) -> Result<Transmission, SizingEr
 }
 
 /// +1, −1 or 0: the direction friction opposes, that of the speed, or at rest of the force.
-fn motion_sign(speed: f64, force: f64) -> f64 {
+pub fn motion_sign(speed: f64, force: f64) -> f64 {
     let s = if speed != 0.0 { speed } else { force };
     if s > 0.0 {
         1.0
