@@ -208,6 +208,16 @@ pub struct ReducedDynamics {
     pub yaw_rate_rad_s: f64,
 }
 
+/// (sin θ, cos θ) as dual numbers carrying d/dθ: (s + c ε, c − s ε). From `libm` (musl's
+/// algorithms, < 1 ulp): plain Rust that the compiler inlines into the simulator's right-hand
+/// side, where glibc's `sincos` is a call that also saves and restores the rounding mode — a
+/// fifth of a right-hand-side evaluation's instructions.
+#[inline(always)]
+pub(crate) fn sin_cos_dual(theta: f64) -> (Dual64, Dual64) {
+    let (s, c) = libm::sincos(theta);
+    (Dual64::new(s, c), Dual64::new(c, -s))
+}
+
 /// The body-speed route, compiled for one vehicle: the constants of the rows and weights
 /// (module docs) computed once, so that an evaluation is sin θ, cos θ, one division and some
 /// thirty multiplications.
@@ -253,7 +263,7 @@ impl BodySpeeds {
     /// part.
     #[inline(always)]
     fn rows(&self, theta: f64) -> [([Dual64; 2], f64); 3] {
-        let (s, c) = Dual64::from_re(theta).derivative().sin_cos();
+        let (s, c) = sin_cos_dual(theta);
         let inv_d = (c * self.l1 + self.l2).recip(); // 1 / (L2 + L1 cos θ)
         // eq 10: ψ̇_b = −(r sin θ φ̇_b + L2 θ̇) / (L2 + L1 cos θ)
         let base_yaw = [-s * inv_d * self.r, -inv_d * self.l2];
@@ -302,7 +312,7 @@ impl BodySpeeds {
     /// ψ̇_b = (Q_b·η̇) / D shares the same reciprocal.
     #[inline(always)]
     pub fn accelerations(&self, theta_rad: f64, eta_dot: &Vector2<f64>, force: &Vector2<f64>) -> ([f64; 2], f64) {
-        let (s, c) = Dual64::from_re(theta_rad).derivative().sin_cos();
+        let (s, c) = sin_cos_dual(theta_rad);
         let d = c * self.l1 + self.l2; // D and D′ = −L1 sin θ
         let (u, w) = (eta_dot[0], eta_dot[1]);
         let q_spin = [c * self.l2 + self.l1, s * self.l1_l2_over_r]; // D P (eqs 11, 19)

@@ -42,7 +42,7 @@ impl OdeSystem<STATE_LEN> for VehicleOde<'_> {
         let force = Vector2::from(self.inputs.generalized_force(t, y[2], y[3]));
         let (eta_ddot, yaw_rate) = self.kernel.accelerations(y[1], &eta_dot, &force);
         let v = self.radius_m * y[2];
-        let (s, c) = y[6].sin_cos();
+        let (s, c) = libm::sincos(y[6]); // inlined (see dynamics::vehicle::sin_cos_dual)
         SVector::from([y[2], y[3], eta_ddot[0], eta_ddot[1], v * c, v * s, yaw_rate, force.dot(&eta_dot)])
     }
 }
