@@ -345,10 +345,8 @@ mod tests {
         assert!((a.angular - b.angular).norm() < 1e-14 && (a.linear - b.linear).norm() < 1e-14);
     }
 
-    #[test]
-    fn a_translation_maps_as_a_transform_without_rotation() {
-        let p = Vector3::new(0.2, -0.4, 0.9);
-        let (t, x) = (Translation(p), Transform { rotation: Matrix3::identity(), translation: p });
+    /// A motion, a force and an inertia with no special structure.
+    fn vectors() -> (Motion<f64>, Force<f64>, Inertia<f64>) {
         let m = Motion { angular: Vector3::new(0.1, 2.0, -0.3), linear: Vector3::new(1.0, -0.5, 0.25) };
         let f = Force { angular: Vector3::new(-1.0, 0.4, 2.0), linear: Vector3::new(0.3, 0.2, -0.9) };
         let i = Inertia::from_com(
@@ -356,6 +354,14 @@ mod tests {
             Vector3::new(0.1, 0.05, -0.2),
             Matrix3::new(0.3, 0.01, 0.0, 0.01, 0.2, 0.02, 0.0, 0.02, 0.25),
         );
+        (m, f, i)
+    }
+
+    #[test]
+    fn a_translation_maps_as_a_transform_without_rotation() {
+        let p = Vector3::new(0.2, -0.4, 0.9);
+        let (t, x) = (Translation(p), Transform { rotation: Matrix3::identity(), translation: p });
+        let (m, f, i) = vectors();
         // the same arithmetic less multiplications by exact ones and zeros: equal to rounding
         assert!((t.motion_to_child(&m).linear - x.motion_to_child(&m).linear).norm() < 1e-15);
         assert!((t.force_to_parent(&f).angular - x.force_to_parent(&f).angular).norm() < 1e-15);
@@ -365,13 +371,7 @@ mod tests {
     #[test]
     fn an_axis_rotation_maps_as_its_transform() {
         let p = Vector3::new(0.2, -0.4, 0.9);
-        let m = Motion { angular: Vector3::new(0.1, 2.0, -0.3), linear: Vector3::new(1.0, -0.5, 0.25) };
-        let f = Force { angular: Vector3::new(-1.0, 0.4, 2.0), linear: Vector3::new(0.3, 0.2, -0.9) };
-        let i = Inertia::from_com(
-            2.5,
-            Vector3::new(0.1, 0.05, -0.2),
-            Matrix3::new(0.3, 0.01, 0.0, 0.01, 0.2, 0.02, 0.0, 0.02, 0.25),
-        );
+        let (m, f, i) = vectors();
         fn check<const K: usize>(p: Vector3<f64>, m: Motion<f64>, f: Force<f64>, i: Inertia<f64>) {
             let (axis, theta) = (K, 0.7f64);
             let r = *Rotation3::from_axis_angle(&Vector3::ith_axis(axis), theta).matrix();

@@ -18,6 +18,12 @@ fn rel(a: f64, b: f64) -> f64 {
 /// Rounding of a few dozen operations on O(1-100) values: 1e-12 relative leaves 100× room.
 const TOL: f64 = 1e-12;
 
+/// Inverse dynamics of `chain` along `tasks/trttr-demining.toml`, every 10 ms.
+fn shipped_task_run(chain: &modyn::model::Chain) -> modyn::sim::inverse::InverseRun {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tasks/trttr-demining.toml");
+    inverse(chain, &modyn::sim::task::load(&path, chain).unwrap(), 0.01).unwrap()
+}
+
 #[test]
 fn base_screw_at_the_operating_point_follows_the_vendor_formula() {
     let c = builtin::trttr_demining();
@@ -74,10 +80,7 @@ fn lossless_drives_pass_the_joint_power_to_the_motor_unchanged() {
             other => other,
         };
     }
-    let task =
-        modyn::sim::task::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tasks/trttr-demining.toml"), &c)
-            .unwrap();
-    let run = inverse(&c, &task, 0.01).unwrap();
+    let run = shipped_task_run(&c);
     let cat = catalogue::builtin();
     let drives = drives_along(&c, &run, &cat, &Limits::default()).unwrap();
     assert_eq!(drives.iter().map(|d| d.module.as_str()).collect::<Vec<_>>(), ["v1", "q1"]);
@@ -96,10 +99,7 @@ fn lossless_drives_pass_the_joint_power_to_the_motor_unchanged() {
 #[test]
 fn the_screw_checks_run_on_the_shipped_model() {
     let c = builtin::trttr_demining();
-    let task =
-        modyn::sim::task::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tasks/trttr-demining.toml"), &c)
-            .unwrap();
-    let run = inverse(&c, &task, 0.01).unwrap();
+    let run = shipped_task_run(&c);
     let cat = catalogue::builtin();
     let drives = drives_along(&c, &run, &cat, &Limits::default()).unwrap();
     let screw = drives[0].screw.as_ref().expect("v1 is a ball screw");

@@ -1123,16 +1123,10 @@ mod tests {
     /// for the margin's own round-off (~1e-13 N over a slope of ~100 N/rad).
     const TOL_ROOT_RAD: f64 = 1e-12;
 
+    /// The shipped model's placeholder press (k = 4000 N/m, x = 0.02 m, L1 = 0.04 m, L2 = 0.06 m,
+    /// α = 30°, β = 40°, μ_s = 0.1).
     fn press() -> WallPress {
-        WallPress {
-            spring_stiffness_n_per_m: 4000.0,
-            spring_compression_m: 0.02,
-            pivot_to_rod_joint_m: 0.04,
-            rod_joint_to_wheel_m: 0.06,
-            arm_angle_rad: 30f64.to_radians(),
-            rod_angle_rad: 40f64.to_radians(),
-            slider_friction_coefficient: 0.1,
-        }
+        crate::model::file::builtin::articulated_inspection().wall_press.expect("the shipped model has one")
     }
 
     fn robot() -> TractionRobot {
