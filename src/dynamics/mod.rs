@@ -3,4 +3,5 @@
 pub mod chain;
 pub mod constraint;
 pub mod lagrange;
+pub mod symbolic;
 pub mod vehicle;

@@ -1,0 +1,334 @@
+//! Printing expressions and equations of motion as plain text or LaTeX.
+//!
+//! An equation is written the way the papers write it: the inertia terms (one per q̈_j, its
+//! coefficient M_ij), the velocity products (one per q̇_j q̇_k), the gravity terms, then
+//! `= τ_i`. The groups are read off τ_i itself, so what is printed is what was derived.
+
+use std::fmt::Write;
+
+use super::derive::{ChainEquations, ParamKind, Symbols};
+use super::expr::{Coefficient, Monomial, Poly, Var, VarKind};
+use super::rational::Rational;
+use crate::model::JointKind;
+
+/// Output notation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Notation {
+    /// Plain text: `2 l_q2_x lc_q2_x m_q2 cos(q2) q1_ddot`.
+    Text,
+    /// LaTeX (inside a math environment).
+    Latex,
+}
+
+/// How a coefficient prints: its sign, and its magnitude unless that is 1.
+pub trait PrintCoefficient: Coefficient {
+    /// (negative, magnitude; `None` for exactly 1).
+    fn parts(self, notation: Notation) -> (bool, Option<String>);
+}
+
+impl PrintCoefficient for Rational {
+    fn parts(self, notation: Notation) -> (bool, Option<String>) {
+        let neg = self.numer() < 0;
+        let (n, d) = (self.numer().unsigned_abs(), self.denom());
+        let text = match (n, d, notation) {
+            (1, 1, _) => None,
+            (_, 1, _) => Some(n.to_string()),
+            (_, _, Notation::Text) => Some(format!("{n}/{d}")),
+            (_, _, Notation::Latex) => Some(format!("\\frac{{{n}}}{{{d}}}")),
+        };
+        (neg, text)
+    }
+}
+
+impl PrintCoefficient for f64 {
+    fn parts(self, notation: Notation) -> (bool, Option<String>) {
+        let text = significant(self.abs(), 6);
+        let text = match notation {
+            Notation::Latex if text.contains('e') => {
+                let (m, e) = text.split_once('e').unwrap_or((&text, "0"));
+                format!("{m} \\cdot 10^{{{e}}}")
+            }
+            _ => text,
+        };
+        (self < 0.0, Some(text))
+    }
+}
+
+/// `x ≥ 0` to `digits` significant digits, trailing zeros dropped; exponent form outside
+/// [1e-3, 1e6).
+fn significant(x: f64, digits: usize) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    if !(1e-3..1e6).contains(&x) {
+        let s = format!("{:.*e}", digits - 1, x);
+        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+        let m = if m.contains('.') { m.trim_end_matches('0').trim_end_matches('.') } else { m };
+        return format!("{m}e{e}");
+    }
+    let before = (x.log10().floor() as i64 + 1).max(1) as usize;
+    let s = format!("{:.*}", digits.saturating_sub(before), x);
+    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
+}
+
+/// `q1` → `q_{1}` (letters then digits), anything else upright.
+fn latex_coordinate(name: &str) -> String {
+    let split = name.find(|c: char| c.is_ascii_digit()).unwrap_or(name.len());
+    let (head, tail) = name.split_at(split);
+    if !head.is_empty()
+        && head.chars().all(|c| c.is_ascii_alphabetic())
+        && !tail.is_empty()
+        && tail.chars().all(|c| c.is_ascii_digit())
+    {
+        format!("{head}_{{{tail}}}")
+    } else {
+        format!("\\mathrm{{{}}}", name.replace('_', "\\_"))
+    }
+}
+
+fn var_name(v: Var, symbols: &Symbols, notation: Notation) -> (String, bool) {
+    let k = v.index as usize;
+    let coord = || match symbols.coordinates.get(k) {
+        Some(name) if notation == Notation::Latex => latex_coordinate(name),
+        Some(name) => name.clone(),
+        None => format!("q{k}"),
+    };
+    // (name, whether it is a function whose power goes on the function name)
+    match (v.kind, notation) {
+        (VarKind::Param, Notation::Text) => (symbols.params.get(k).map_or(format!("p{k}"), |p| p.name.clone()), false),
+        (VarKind::Param, Notation::Latex) => {
+            (symbols.params.get(k).map_or(format!("p_{{{k}}}"), |p| p.latex.clone()), false)
+        }
+        (VarKind::Coordinate, _) => (coord(), false),
+        (VarKind::Sin, Notation::Text) => (format!("sin({})", coord()), false),
+        (VarKind::Cos, Notation::Text) => (format!("cos({})", coord()), false),
+        (VarKind::Sin, Notation::Latex) => (coord(), true),
+        (VarKind::Cos, Notation::Latex) => (coord(), true),
+        (VarKind::Rate, Notation::Text) => (format!("{}_dot", coord()), false),
+        (VarKind::Rate, Notation::Latex) => (format!("\\dot{{{}}}", coord()), false),
+        (VarKind::Acceleration, Notation::Text) => (format!("{}_ddot", coord()), false),
+        (VarKind::Acceleration, Notation::Latex) => (format!("\\ddot{{{}}}", coord()), false),
+    }
+}
+
+/// A monomial's factors; "" for 1.
+pub fn format_monomial(m: &Monomial, symbols: &Symbols, notation: Notation) -> String {
+    let parts: Vec<String> = m
+        .factors()
+        .iter()
+        .map(|&(v, e)| {
+            let (name, function) = var_name(v, symbols, notation);
+            match (notation, function, e) {
+                (Notation::Latex, true, 1) => format!("\\{} {name}", trig(v)),
+                (Notation::Latex, true, _) => format!("\\{}^{{{e}}} {name}", trig(v)),
+                (_, _, 1) => name,
+                (Notation::Text, _, _) => format!("{name}^{e}"),
+                (Notation::Latex, _, _) => format!("{name}^{{{e}}}"),
+            }
+        })
+        .collect();
+    parts.join(if notation == Notation::Latex { " \\, " } else { " " })
+}
+
+fn trig(v: Var) -> &'static str {
+    if v.kind == VarKind::Sin { "sin" } else { "cos" }
+}
+
+/// One term: (negative, coefficient and monomial).
+fn format_term<C: PrintCoefficient>(m: &Monomial, c: C, symbols: &Symbols, notation: Notation) -> (bool, String) {
+    let (neg, mag) = c.parts(notation);
+    let mono = format_monomial(m, symbols, notation);
+    let body = match (mag, mono.is_empty()) {
+        (None, true) => "1".to_string(),
+        (None, false) => mono,
+        (Some(k), true) => k,
+        (Some(k), false) => format!("{k} {mono}"),
+    };
+    (neg, body)
+}
+
+/// A polynomial, terms in canonical order; `0` for zero.
+pub fn format_poly<C: PrintCoefficient>(p: &Poly<C>, symbols: &Symbols, notation: Notation) -> String {
+    let mut out = String::new();
+    for (k, (m, c)) in p.terms().iter().enumerate() {
+        let (neg, body) = format_term(m, *c, symbols, notation);
+        match (k, neg) {
+            (0, false) => out.push_str(&body),
+            (0, true) => write!(out, "-{body}").unwrap_or(()),
+            (_, false) => write!(out, " + {body}").unwrap_or(()),
+            (_, true) => write!(out, " - {body}").unwrap_or(()),
+        }
+    }
+    if out.is_empty() { "0".into() } else { out }
+}
+
+/// `coefficient · key` as one signed term: a single-term coefficient is written inline, a sum in
+/// parentheses.
+fn format_grouped<C: PrintCoefficient>(
+    key: &Monomial,
+    coef: &Poly<C>,
+    symbols: &Symbols,
+    n: Notation,
+) -> (bool, String) {
+    let key_text = format_monomial(key, symbols, n);
+    if let [(m, c)] = coef.terms() {
+        return format_term(&m.mul(key), *c, symbols, n);
+    }
+    let inner = format_poly(coef, symbols, n);
+    let (open, close) = if n == Notation::Latex { ("\\left(", "\\right)") } else { ("(", ")") };
+    if key_text.is_empty() { (false, inner) } else { (false, format!("{open}{inner}{close} {key_text}")) }
+}
+
+/// The terms of τ_i in the papers' order: (inertia, velocity products, gravity), each a list of
+/// signed terms.
+type Groups = [Vec<(bool, String)>; 3];
+
+fn groups<C: PrintCoefficient>(tau: &Poly<C>, symbols: &Symbols, n: Notation) -> Groups {
+    let mut out: Groups = Default::default();
+    for (key, coef) in tau.group_by(|k| k == VarKind::Acceleration) {
+        if key.factors().is_empty() {
+            for (rate_key, rate_coef) in coef.group_by(|k| k == VarKind::Rate) {
+                if rate_key.factors().is_empty() {
+                    out[2].extend(rate_coef.terms().iter().map(|(m, c)| format_term(m, *c, symbols, n)));
+                } else {
+                    out[1].push(format_grouped(&rate_key, &rate_coef, symbols, n));
+                }
+            }
+        } else {
+            out[0].push(format_grouped(&key, &coef, symbols, n));
+        }
+    }
+    out
+}
+
+fn force_name(symbols: &Symbols, i: usize, n: Notation) -> String {
+    let name = &symbols.coordinates[i];
+    match n {
+        Notation::Text => format!("tau_{name}"),
+        Notation::Latex => format!("\\tau_{{{}}}", latex_coordinate(name)),
+    }
+}
+
+/// The Lagrange equations, one per coordinate. With `numeric`, the model's values replace the
+/// parameters (coefficients to 6 significant digits; terms below 1e-12 of the equation's largest
+/// coefficient, the rounding left of exact cancellations, are dropped).
+pub fn format_equations(eq: &ChainEquations, notation: Notation, numeric: bool) -> String {
+    let s = &eq.symbols;
+    let all: Vec<Groups> = if numeric {
+        let values = s.values();
+        eq.tau
+            .iter()
+            .map(|t| {
+                let p = t.substitute(&values);
+                let biggest = p.terms().iter().fold(0.0f64, |a, (_, c)| a.max(c.abs()));
+                let kept = p.terms().iter().filter(|(_, c)| c.abs() > 1e-12 * biggest).cloned().collect();
+                groups(&Poly::from_terms(kept), s, notation)
+            })
+            .collect()
+    } else {
+        eq.tau.iter().map(|t| groups(t, s, notation)).collect()
+    };
+    let mut out = String::new();
+    match notation {
+        Notation::Text => {
+            let _ = writeln!(
+                out,
+                "Equations of motion of `{}`: sum_j M_ij q_j_ddot + sum_jk (velocity products) + g_i = tau_i",
+                eq.model
+            );
+            for (i, g) in all.iter().enumerate() {
+                let unit = if s.kinds[i] == JointKind::Rotation { "N·m" } else { "N" };
+                let _ = writeln!(out, "\n{} ({}) [{unit}]:", s.coordinates[i], kind_word(s.kinds[i]));
+                let mut first = true;
+                for (label, terms) in ["inertia", "velocity", "gravity"].iter().zip(g) {
+                    for (neg, body) in terms {
+                        let sign = match (first, neg) {
+                            (true, false) => "   ",
+                            (true, true) => "  -",
+                            (false, false) => "  +",
+                            (false, true) => "  -",
+                        };
+                        let _ = writeln!(out, "{sign} {body:<1}    # {label}");
+                        first = false;
+                    }
+                }
+                if first {
+                    let _ = writeln!(out, "    0");
+                }
+                let _ = writeln!(out, "  = {}", force_name(s, i, notation));
+            }
+            if !numeric {
+                let _ = writeln!(out, "\nParameters [SI]:");
+                for k in eq.used_params() {
+                    let p = &s.params[k];
+                    let _ = writeln!(out, "  {} = {} ({})", p.name, p.value, kind_text(p.kind));
+                }
+            }
+        }
+        Notation::Latex => {
+            let _ = writeln!(out, "\\begin{{align*}}");
+            for (i, g) in all.iter().enumerate() {
+                let mut line = String::new();
+                let mut first = true;
+                for terms in g {
+                    if terms.is_empty() {
+                        continue;
+                    }
+                    if !first {
+                        line.push_str(" \\\\\n  &\\quad ");
+                    }
+                    for (k, (neg, body)) in terms.iter().enumerate() {
+                        let sign = match (first && k == 0, neg) {
+                            (true, false) => "",
+                            (true, true) => "-",
+                            (false, false) => " + ",
+                            (false, true) => " - ",
+                        };
+                        let _ = write!(line, "{sign}{body}");
+                    }
+                    first = false;
+                }
+                if first {
+                    line.push('0');
+                }
+                let end = if i + 1 < all.len() { " \\\\[1ex]" } else { "" };
+                let _ = writeln!(out, "  {} &= {line}{end}", force_name(s, i, notation));
+            }
+            let _ = writeln!(out, "\\end{{align*}}");
+        }
+    }
+    out
+}
+
+fn kind_word(k: JointKind) -> &'static str {
+    match k {
+        JointKind::Rotation => "rotation",
+        JointKind::Translation => "translation",
+    }
+}
+
+fn kind_text(k: ParamKind) -> &'static str {
+    match k {
+        ParamKind::Mass => "mass, kg",
+        ParamKind::CentreOfMass => "centre of mass in the body frame, m",
+        ParamKind::Placement => "joint placement in the previous frame, m",
+        ParamKind::Inertia => "inertia about the centre of mass, kg·m²",
+        ParamKind::Gravity => "gravitational acceleration, m/s²",
+        ParamKind::Constant => "constant of an axis or placement rotation, 1",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn significant_digits() {
+        assert_eq!(significant(0.5, 6), "0.5");
+        assert_eq!(significant(9.81, 6), "9.81");
+        assert_eq!(significant(123.4567891, 6), "123.457");
+        assert_eq!(significant(1e-6, 6), "1e-6");
+        assert_eq!(latex_coordinate("q12"), "q_{12}");
+        assert_eq!(latex_coordinate("wrist_pitch"), "\\mathrm{wrist\\_pitch}");
+    }
+}
