@@ -1,4 +1,5 @@
-//! `modyn eom MODEL --at NAME=VALUE,... [--format text|json]`.
+//! `modyn eom MODEL --at NAME=VALUE,... [--format text|json]` and
+//! `modyn eom MODEL --symbolic [--latex] [--numeric-params]`.
 
 use std::path::Path;
 
@@ -9,6 +10,7 @@ use super::{TextOrJson, UserError};
 use crate::dynamics::chain::{
     self as dchain, CoriolisWorkspace, Workspace, coriolis_matrix, crba, kinetic_energy, potential_energy, rnea,
 };
+use crate::dynamics::symbolic;
 use crate::dynamics::vehicle::{COORDINATES, PHI_B, PSI, REDUCED_COORDINATES, THETA, X, Y, eom};
 use crate::model::{Chain, JointKind, Model, Vehicle};
 use crate::report::table::{json_matrix, text_matrix};
@@ -49,6 +51,36 @@ pub fn run(model_path: &Path, at: &str, format: TextOrJson) -> anyhow::Result<()
         Model::Vehicle(v) => vehicle(&v, at, format),
         Model::Chain(c) => chain(&c, at, format),
     }
+}
+
+/// `eom --symbolic`: the chain's equations of motion in closed form, as text or LaTeX.
+pub fn run_symbolic(
+    model_path: &Path,
+    at: &str,
+    format: TextOrJson,
+    latex: bool,
+    numeric_params: bool,
+) -> anyhow::Result<()> {
+    if !at.is_empty() {
+        return Err(UserError("--symbolic prints the equations for every state; drop --at".into()).into());
+    }
+    if format == TextOrJson::Json {
+        return Err(UserError("--symbolic prints text (or LaTeX with --latex); drop --format json".into()).into());
+    }
+    let chain = match super::load_model(model_path)? {
+        Model::Chain(c) => c,
+        Model::Vehicle(_) => {
+            return Err(UserError(
+                "--symbolic: closed forms are not available for the center-articulated vehicle yet (issue 5); \
+                 they are for serial chains"
+                    .into(),
+            )
+            .into());
+        }
+    };
+    let eq = symbolic::derive_chain(&chain).with_context(|| format!("deriving the equations of `{}`", chain.name))?;
+    let notation = if latex { symbolic::Notation::Latex } else { symbolic::Notation::Text };
+    super::emit(&symbolic::format_equations(&eq, notation, numeric_params))
 }
 
 /// `eom` for a serial chain: M, C, g, b = C q̇ + g and τ = M q̈ + b at the state.

@@ -46,6 +46,16 @@ pub enum Command {
         /// Output format.
         #[arg(long, value_enum, default_value_t = TextOrJson::Text)]
         format: TextOrJson,
+        /// Print the equations of motion in closed form (chains), one per coordinate: inertia
+        /// terms, velocity products, gravity, = generalized force.
+        #[arg(long)]
+        symbolic: bool,
+        /// With --symbolic: LaTeX (an align* environment) instead of plain text.
+        #[arg(long, requires = "symbolic")]
+        latex: bool,
+        /// With --symbolic: substitute the model's parameter values.
+        #[arg(long, requires = "symbolic")]
+        numeric_params: bool,
     },
     /// Simulate a scenario: a time series to standard output, or files in --out.
     Simulate {
@@ -149,7 +159,13 @@ pub struct UserError(pub String);
 pub fn run(args: Args) -> anyhow::Result<()> {
     match args.command {
         Command::Check { model, scenario } => check::run(&model, scenario.as_deref()),
-        Command::Eom { model, at, format } => eom::run(&model, &at, format),
+        Command::Eom { model, at, format, symbolic, latex, numeric_params } => {
+            if symbolic {
+                eom::run_symbolic(&model, &at, format, latex, numeric_params)
+            } else {
+                eom::run(&model, &at, format)
+            }
+        }
         Command::Simulate { model, scenario, sample_dt_s, format, out } => {
             simulate::run(&model, &scenario, sample_dt_s, format, out.as_deref())
         }
@@ -182,6 +198,7 @@ pub fn exit_code_for(err: &anyhow::Error) -> ExitCode {
             || e.is::<crate::dynamics::vehicle::Singular>()
             || e.is::<crate::io::OutputError>()
             || e.is::<crate::sim::inverse::InverseError>()
+            || e.is::<crate::dynamics::symbolic::SymbolicError>()
     });
     if user { ExitCode::from(1) } else { ExitCode::from(2) }
 }

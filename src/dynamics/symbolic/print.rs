@@ -241,14 +241,15 @@ pub fn format_equations(eq: &ChainEquations, notation: Notation, numeric: bool) 
                 let _ = writeln!(out, "\n{} ({}) [{unit}]:", s.coordinates[i], kind_word(s.kinds[i]));
                 let mut first = true;
                 for (label, terms) in ["inertia", "velocity", "gravity"].iter().zip(g) {
-                    for (neg, body) in terms {
+                    for (k, (neg, body)) in terms.iter().enumerate() {
                         let sign = match (first, neg) {
                             (true, false) => "   ",
                             (true, true) => "  -",
                             (false, false) => "  +",
                             (false, true) => "  -",
                         };
-                        let _ = writeln!(out, "{sign} {body:<1}    # {label}");
+                        let note = if k == 0 { format!("    # {label}") } else { String::new() };
+                        let _ = writeln!(out, "{sign} {body}{note}");
                         first = false;
                     }
                 }
