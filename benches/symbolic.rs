@@ -27,9 +27,7 @@ fn median_ms(chain: &modyn::model::Chain, reps: usize) -> f64 {
 fn main() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut text = String::new();
-    for (name, reps) in
-        [("trttr", 51), ("trttr-demining", 51), ("planar-2link", 51), ("r6", 11), ("six-module", 5)]
-    {
+    for (name, reps) in [("trttr", 51), ("trttr-demining", 51), ("planar-2link", 51), ("r6", 11), ("six-module", 5)] {
         let Model::Chain(chain) = load(&root.join(format!("models/{name}.toml"))).expect("model loads").0 else {
             panic!("{name} is a chain")
         };

@@ -207,3 +207,29 @@ fn a_chain_whose_names_collide_is_an_error_not_a_panic() {
     chain.modules[1].name = chain.modules[0].name.clone();
     assert_eq!(derive_chain(&chain), Err(SymbolicError::DuplicateName("I_q1_xx".into())));
 }
+
+#[test]
+fn cli_prints_the_grouped_equations() {
+    let run = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_modyn"))
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap()
+    };
+    let out = run(&["eom", "models/planar-2link.toml", "--symbolic"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    // q2's equation: the textbook M22 = I2 + m2 lc2², h q̇1² with h = m2 l1 lc2 sin q2
+    assert!(text.contains("  + (m_q2 lc_q2_x^2 + I_q2_zz) q2_ddot\n"), "{text}");
+    assert!(text.contains("+ m_q2 lc_q2_x l_q2_x sin(q2) q1_dot^2    # velocity"), "{text}");
+    assert!(text.contains("= tau_q2"), "{text}");
+    let out = run(&["eom", "models/planar-2link.toml", "--symbolic", "--numeric-params"]);
+    // M22 = 0.08 + 1.5 · 0.4² = 0.32 kg·m²
+    assert!(String::from_utf8(out.stdout).unwrap().contains("+ 0.32 q2_ddot"));
+    let out = run(&["eom", "models/pendulum.toml", "--symbolic", "--latex"]);
+    assert!(String::from_utf8(out.stdout).unwrap().starts_with("\\begin{align*}"));
+    // the vehicle has no closed forms yet: a user error (exit 1), not a crash
+    let out = run(&["eom", "models/articulated-inspection.toml", "--symbolic"]);
+    assert_eq!(out.status.code(), Some(1));
+}

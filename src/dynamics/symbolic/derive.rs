@@ -11,6 +11,9 @@
 //! C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k, g = ∂V/∂q and
 //! τ_i = Σ_j M_ij q̈_j + Σ_j C_ij q̇_j + g_i.
 
+// M, ∂M/∂q and C are indexed by i, j, k as the textbook writes them.
+#![allow(clippy::needless_range_loop)]
+
 use nalgebra::Matrix3;
 
 use super::expr::{Expr, Var, VarKind};

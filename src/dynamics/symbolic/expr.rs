@@ -144,6 +144,24 @@ impl Monomial {
         (Monomial(a), Monomial(b))
     }
 
+    /// The greatest common divisor: each shared variable to its smaller exponent.
+    pub fn gcd(&self, other: &Monomial) -> Monomial {
+        Monomial(
+            self.0
+                .iter()
+                .filter_map(|&(v, e)| {
+                    let f = other.exponent(v);
+                    (f > 0).then_some((v, e.min(f)))
+                })
+                .collect(),
+        )
+    }
+
+    /// self / d for a divisor `d` of self (as [`Monomial::gcd`] returns).
+    pub fn div(&self, d: &Monomial) -> Monomial {
+        d.0.iter().fold(self.clone(), |m, &(v, e)| m.shift(v, -i64::from(e)))
+    }
+
     /// The first cos factor with exponent ≥ 2, if any.
     fn squared_cos(&self) -> Option<Var> {
         self.0.iter().find(|(v, e)| v.kind == VarKind::Cos && *e >= 2).map(|(v, _)| *v)
@@ -181,13 +199,13 @@ impl Coefficient for Rational {
         Rational::int(n)
     }
     fn plus(self, other: Self) -> Self {
-        self.add(other)
+        self + other
     }
     fn times(self, other: Self) -> Self {
-        self.mul(other)
+        self * other
     }
     fn negated(self) -> Self {
-        self.neg()
+        -self
     }
     fn is_zero(self) -> bool {
         Rational::is_zero(self)
@@ -479,6 +497,17 @@ impl<C: Coefficient> Poly<C> {
         out
     }
 
+    /// The common factor of all terms (1 for zero or a single-term polynomial's constant) and
+    /// the quotient: self = factor · quotient. Dividing every term by the same monomial keeps
+    /// the quotient canonical (no exponent grows, the order of terms is unchanged up to a
+    /// re-sort).
+    pub fn factor_out(&self) -> (Monomial, Poly<C>) {
+        let Some(((first, _), rest)) = self.terms.split_first() else { return (Monomial::one(), Poly::zero()) };
+        let common = rest.iter().fold(first.clone(), |g, (m, _)| g.gcd(m));
+        let raw = self.terms.iter().map(|(m, c)| (m.div(&common), *c)).collect();
+        (common, Poly::from_terms(raw))
+    }
+
     /// The parameters that occur, sorted.
     pub fn params(&self) -> Vec<usize> {
         let mut out: Vec<usize> = self
@@ -583,6 +612,15 @@ mod tests {
             partial,
             Poly::<f64>::var(Var::param(1)).mul(&Poly::var(Var::sin(0))).scale(2.0).add(&Poly::constant(0.5))
         );
+    }
+
+    #[test]
+    fn common_factors_come_out() {
+        let (a, b, s) = (v(Var::param(0)), v(Var::param(1)), v(Var::sin(0)));
+        let e = a.mul(&s).mul(&s).add(&b.mul(&s));
+        let (common, rest) = e.factor_out();
+        assert_eq!(common, Monomial::var(Var::sin(0)));
+        assert_eq!(rest, a.mul(&s).add(&b));
     }
 
     #[test]

@@ -170,11 +170,13 @@ fn format_grouped<C: PrintCoefficient>(
     symbols: &Symbols,
     n: Notation,
 ) -> (bool, String) {
-    let key_text = format_monomial(key, symbols, n);
     if let [(m, c)] = coef.terms() {
         return format_term(&m.mul(key), *c, symbols, n);
     }
-    let inner = format_poly(coef, symbols, n);
+    // a factor common to every term goes outside: (m1 + m2) cos q1, not (m1 cos q1 + m2 cos q1)
+    let (common, coef) = coef.factor_out();
+    let key_text = format_monomial(&common.mul(key), symbols, n);
+    let inner = format_poly(&coef, symbols, n);
     let (open, close) = if n == Notation::Latex { ("\\left(", "\\right)") } else { ("(", ")") };
     if key_text.is_empty() { (false, inner) } else { (false, format!("{open}{inner}{close} {key_text}")) }
 }

@@ -87,17 +87,25 @@ impl Rational {
     pub fn to_f64(self) -> f64 {
         if self.den == 0 { f64::NAN } else { self.num as f64 / self.den as f64 }
     }
+}
+
+impl std::ops::Neg for Rational {
+    type Output = Rational;
 
     /// −self.
-    pub fn neg(self) -> Rational {
+    fn neg(self) -> Rational {
         match self.num.checked_neg() {
             Some(n) if self.den != 0 => Rational { num: n, den: self.den },
             _ => Rational::OVERFLOW,
         }
     }
+}
+
+impl std::ops::Add for Rational {
+    type Output = Rational;
 
     /// self + other.
-    pub fn add(self, other: Rational) -> Rational {
+    fn add(self, other: Rational) -> Rational {
         if self.den == 0 || other.den == 0 {
             return Rational::OVERFLOW;
         }
@@ -113,9 +121,13 @@ impl Rational {
             None => Rational::OVERFLOW,
         }
     }
+}
+
+impl std::ops::Mul for Rational {
+    type Output = Rational;
 
     /// self · other.
-    pub fn mul(self, other: Rational) -> Rational {
+    fn mul(self, other: Rational) -> Rational {
         if self.den == 0 || other.den == 0 {
             return Rational::OVERFLOW;
         }
@@ -163,21 +175,21 @@ mod tests {
     fn arithmetic_is_exact_and_reduced() {
         let half = Rational::new(1, 2);
         let third = Rational::new(-2, -6);
-        assert_eq!(half.add(third), Rational::new(5, 6));
-        assert_eq!(half.mul(Rational::int(2)), Rational::ONE);
+        assert_eq!(half + third, Rational::new(5, 6));
+        assert_eq!(half * Rational::int(2), Rational::ONE);
         assert_eq!(Rational::new(3, -6), Rational::new(-1, 2));
-        assert_eq!(half.add(half.neg()), Rational::ZERO);
+        assert_eq!(half + -half, Rational::ZERO);
         assert!(Rational::new(1, 3) < half);
     }
 
     #[test]
     fn overflow_absorbs_instead_of_panicking() {
         let big = Rational::new(i128::MAX, 1);
-        let o = big.add(Rational::ONE);
+        let o = big + Rational::ONE;
         assert!(o.is_overflow());
-        assert!(o.mul(Rational::ZERO).is_overflow());
-        assert!(big.mul(big).is_overflow());
-        assert!(Rational::new(i128::MIN, 1).neg().is_overflow());
+        assert!((o * Rational::ZERO).is_overflow());
+        assert!((big * big).is_overflow());
+        assert!((-Rational::new(i128::MIN, 1)).is_overflow());
         assert!(o.to_f64().is_nan());
     }
 }
