@@ -1,7 +1,7 @@
 //! Speed of the symbolic layer: the full derivation and simplification of a chain's equations
 //! of motion (kinematics, T, V, M = ∂²T/∂q̇², C by Christoffel symbols, g = ∂V/∂q, τ, all in
 //! canonical form) for the anchors' TRTTR (`models/trttr.toml`) and seed 000's demining arm
-//! (`models/trttr-demining.toml`), plus the other shipped chains for scale. Median wall time of
+//! (`models/trttr-demining.toml`), plus the planar arm and the 6-rotation `r6` for scale. Median wall time of
 //! repetitions after a warm-up; prints one `modyn/symbolic/MODEL/derive_ms VALUE` line each and
 //! writes them to `target/modyn-bench/symbolic.txt`. Target (issue 5): TRTTR under 20 ms.
 

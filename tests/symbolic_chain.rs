@@ -46,6 +46,21 @@ fn chain_models() -> Vec<Chain> {
         .collect()
 }
 
+/// Every chain model with its derived equations, derived once for all tests (the six-module
+/// example, whose rotated placements become independent constants, takes seconds in a debug build).
+fn derived() -> &'static [(Chain, ChainEquations)] {
+    static ALL: std::sync::OnceLock<Vec<(Chain, ChainEquations)>> = std::sync::OnceLock::new();
+    ALL.get_or_init(|| {
+        chain_models()
+            .into_iter()
+            .map(|c| {
+                let eq = derive_chain(&c).unwrap();
+                (c, eq)
+            })
+            .collect()
+    })
+}
+
 fn model(name: &str) -> Chain {
     chain_models().into_iter().find(|c| c.name == name).unwrap()
 }
@@ -59,10 +74,8 @@ fn close(what: &str, model: &str, got: &[f64], expect: &[f64], scale: f64) {
 
 #[test]
 fn symbolic_equals_numeric_for_every_chain_model() {
-    let models = chain_models();
-    assert!(models.len() >= 6, "expected the shipped chain models, found {}", models.len());
-    for chain in &models {
-        let eq = derive_chain(chain).unwrap();
+    assert!(derived().len() >= 6, "expected the shipped chain models, found {}", derived().len());
+    for (chain, eq) in derived() {
         let n = chain.dof();
         let mut ws = Workspace::new(chain);
         let mut cw = CoriolisWorkspace::new(chain);
@@ -104,8 +117,7 @@ fn symbolic_equals_numeric_for_every_chain_model() {
 #[test]
 fn mass_matrix_rate_is_c_plus_c_transpose_exactly() {
     // Ṁ = C + Cᵀ holds for the Christoffel C identically, so structurally in canonical form
-    for chain in chain_models() {
-        let eq = derive_chain(&chain).unwrap();
+    for (chain, eq) in derived() {
         for i in 0..chain.dof() {
             for j in 0..chain.dof() {
                 let rate = eq.mass[i][j].time_derivative().unwrap();
