@@ -8,8 +8,9 @@
 #   derive:          SymPy's derive_total (kinematics + Lagrangian + equations + M + forcing)
 #   derive+simplify: the same plus simplify(M) — modyn's canonical form is its simplification,
 #                    so this is the like-for-like figure.
-# Python: the first of bench/.venv-sympy, bench/.venv, python3 that imports sympy; if none does,
-# bench/.venv-sympy is created and sympy installed into it with pip.
+# Python: the first of bench/.venv-sympy, bench/.venv, python3 that imports sympy and numpy (the
+# anchor lambdifies with numpy); if none does,
+# bench/.venv-sympy is created and both installed into it with pip.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -20,11 +21,11 @@ result="$root/target/modyn-bench/symbolic.txt"
 
 python=""
 for p in "$here/.venv-sympy/bin/python" "$here/.venv/bin/python" "$(command -v python3 || true)"; do
-    if [[ -x "$p" ]] && "$p" -c "import sympy" 2>/dev/null; then python="$p"; break; fi
+    if [[ -x "$p" ]] && "$p" -c "import sympy, numpy" 2>/dev/null; then python="$p"; break; fi
 done
 if [[ -z "$python" ]]; then
     python3 -m venv "$here/.venv-sympy"
-    "$here/.venv-sympy/bin/pip" install --quiet "sympy==1.14.0"
+    "$here/.venv-sympy/bin/pip" install --quiet "sympy==1.14.0" "numpy==2.4.6"
     python="$here/.venv-sympy/bin/python"
 fi
 

@@ -1,8 +1,9 @@
 //! Speed of the symbolic layer: the full derivation and simplification of a chain's equations
 //! of motion (kinematics, T, V, M = ∂²T/∂q̇², C by Christoffel symbols, g = ∂V/∂q, τ, all in
 //! canonical form) for the anchors' TRTTR (`models/trttr.toml`) and seed 000's demining arm
-//! (`models/trttr-demining.toml`), plus the planar arm and the 6-rotation `r6` for scale. Median wall time of
-//! repetitions after a warm-up; prints one `modyn/symbolic/MODEL/derive_ms VALUE` line each and
+//! (`models/trttr-demining.toml`), plus the planar arm, the 6-rotation `r6` and the six-module
+//! example for scale (the last takes seconds: its rotated placements become independent
+//! constants, docs/derivations.md "Limits"). Median wall time of repetitions after a warm-up; prints one `modyn/symbolic/MODEL/derive_ms VALUE` line each and
 //! writes them to `target/modyn-bench/symbolic.txt`. Target (issue 5): TRTTR under 20 ms.
 
 use std::hint::black_box;
