@@ -24,9 +24,38 @@ pub enum Notation {
 pub trait PrintCoefficient: Coefficient {
     /// (negative, magnitude; `None` for exactly 1).
     fn parts(self, notation: Notation) -> (bool, Option<String>);
+    /// A positive common factor of `coefficients` worth writing outside parentheses (1 if none):
+    /// for rationals gcd(numerators) / lcm(denominators).
+    fn content(coefficients: &[Self]) -> Self;
+    /// self / d for a `d` returned by [`PrintCoefficient::content`] or −1.
+    fn over(self, d: Self) -> Self;
 }
 
 impl PrintCoefficient for Rational {
+    fn content(coefficients: &[Self]) -> Self {
+        let gcd = |mut a: i128, mut b: i128| {
+            while b != 0 {
+                (a, b) = (b, a % b);
+            }
+            a.abs()
+        };
+        let mut num = 0i128;
+        let mut den = 1i128;
+        for c in coefficients {
+            num = gcd(num, c.numer());
+            let g = gcd(den, c.denom()).max(1);
+            match (den / g).checked_mul(c.denom()) {
+                Some(d) => den = d,
+                None => return Rational::ONE,
+            }
+        }
+        if num == 0 { Rational::ONE } else { Rational::new(num, den) }
+    }
+
+    fn over(self, d: Self) -> Self {
+        self * Rational::new(d.denom(), d.numer())
+    }
+
     fn parts(self, notation: Notation) -> (bool, Option<String>) {
         let neg = self.numer() < 0;
         let (n, d) = (self.numer().unsigned_abs(), self.denom());
@@ -41,7 +70,18 @@ impl PrintCoefficient for Rational {
 }
 
 impl PrintCoefficient for f64 {
+    fn content(_: &[Self]) -> Self {
+        1.0
+    }
+
+    fn over(self, d: Self) -> Self {
+        self / d
+    }
+
     fn parts(self, notation: Notation) -> (bool, Option<String>) {
+        if self.abs() == 1.0 {
+            return (self < 0.0, None);
+        }
         let text = significant(self.abs(), 6);
         let text = match notation {
             Notation::Latex if text.contains('e') => {
@@ -175,10 +215,22 @@ fn format_grouped<C: PrintCoefficient>(
     }
     // a factor common to every term goes outside: (m1 + m2) cos q1, not (m1 cos q1 + m2 cos q1)
     let (common, coef) = coef.factor_out();
+    // and a common number and sign: −2 (m1 + m2), not (−2 m1 − 2 m2)
+    let coefficients: Vec<C> = coef.terms().iter().map(|t| t.1).collect();
+    let mut content = C::content(&coefficients);
+    // the sign goes outside when most terms are negative
+    let negative = 2 * coefficients.iter().filter(|c| c.value() < 0.0).count() > coefficients.len();
+    if negative {
+        content = content.negated();
+    }
+    let coef = Poly::from_terms(coef.terms().iter().map(|(m, c)| (m.clone(), c.over(content))).collect());
     let key_text = format_monomial(&common.mul(key), symbols, n);
     let inner = format_poly(&coef, symbols, n);
     let (open, close) = if n == Notation::Latex { ("\\left(", "\\right)") } else { ("(", ")") };
-    if key_text.is_empty() { (false, inner) } else { (false, format!("{open}{inner}{close} {key_text}")) }
+    let (_, number) = content.parts(n);
+    let number = number.map_or(String::new(), |k| format!("{k} "));
+    let key_text = if key_text.is_empty() { String::new() } else { format!(" {key_text}") };
+    (negative, format!("{number}{open}{inner}{close}{key_text}"))
 }
 
 /// The terms of τ_i in the papers' order: (inertia, velocity products, gravity), each a list of
