@@ -7,8 +7,11 @@
 //!              dynamics::constraint nonholonomic reduction M̄ = JᵀMJ, C̄ = JᵀMJ̇ + JᵀCJ
 //!              dynamics::vehicle    seed 001: constraints A(q), J(q), fast body-speed route
 //!              dynamics::chain      serial chains (seed 000): RNEA, CRBA, forward, Coriolis (spatial)
+//!              dynamics::symbolic   the same equations in closed form (trig polynomials, exact rationals)
 //!                                               │
 //!              sim                  Dormand–Prince 5(4) / DOP853, events, inputs, tasks, energy audit
+//!              sizing               ball screw (seed 000), traction and wall press (seed 001),
+//!                                   motor catalogue, transmissions, duty cycles, motor choice
 //!                                               │
 //!              report               CSV / JSON / Markdown tables, SVG plots
 //!              cli                  the `modyn` command (no physics)
