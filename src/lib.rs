@@ -39,6 +39,8 @@
 //! assert!((d.mass[(0, 0)] - (9.0 * 0.05f64.powi(2) + 4.0 * 0.12)).abs() < 1e-15);
 //! ```
 #![warn(missing_docs)]
+// Docs write units in brackets after a quantity, `[N·m]`, `[m/s]`, `[s]`: not intra-doc links.
+#![allow(rustdoc::broken_intra_doc_links)]
 // Input errors carry the file, line, key and value (~136 bytes); they are built once, on the
 // cold path of reading a file, so boxing them would buy nothing.
 #![allow(clippy::result_large_err)]
