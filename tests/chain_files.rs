@@ -325,6 +325,74 @@ fn check_reports_every_kind_of_bad_chain_clearly() {
             vec!["key `modules` = []", "at least one module"],
         ),
         ("missing_modules", good[..first_module].to_string(), None, vec!["key `modules`", "at least one module"]),
+        // [modules.drive]
+        (
+            "unknown_transmission",
+            edit("transmission = \"gearbox\"", "transmission = \"belt\""),
+            Some("transmission = \"belt\""),
+            vec!["key `modules[1].drive.transmission` = \"belt\"", "unknown transmission `belt`"],
+        ),
+        (
+            "screw_on_a_rotation",
+            edit("transmission = \"gearbox\"\nratio = 100.0\nefficiency = 0.9", "transmission = \"ball-screw\" # q1"),
+            Some("transmission = \"ball-screw\" # q1"),
+            vec!["key `modules[1].drive.transmission`", "drives a translation module, but this module is a rotation"],
+        ),
+        (
+            "setting_of_another_transmission",
+            edit("ratio = 100.0", "ratio = 100.0\nlead_m = 0.01"),
+            Some("lead_m = 0.01"),
+            vec!["key `modules[1].drive.lead_m` = 0.01", "not a setting of a `gearbox` transmission"],
+        ),
+        (
+            "missing_setting",
+            edit("ratio = 100.0\n", ""),
+            Some("transmission = \"gearbox\""),
+            vec!["key `modules[1].drive.ratio`", "needs `ratio`"],
+        ),
+        (
+            "efficiency_above_one",
+            edit("\nefficiency = 0.9", "\nefficiency = 1.2"),
+            Some("efficiency = 1.2"),
+            vec!["key `modules[1].drive.efficiency` = 1.2", "(0, 1]"],
+        ),
+        (
+            "negative_lead",
+            edit("lead_m = 0.008", "lead_m = -0.008"),
+            Some("lead_m = -0.008"),
+            vec!["key `modules[0].drive.lead_m` = -0.008", "positive"],
+        ),
+        (
+            "ball_larger_than_the_screw",
+            edit("ball_diameter_m = 0.0055", "ball_diameter_m = 0.05"),
+            Some("ball_diameter_m = 0.05"),
+            vec!["key `modules[0].drive.ball_diameter_m` = 0.05", "below `pitch_diameter_m`"],
+        ),
+        (
+            "contact_angle_90",
+            edit("contact_angle_deg = 30.0", "contact_angle_deg = 90.0"),
+            Some("contact_angle_deg = 90.0"),
+            vec!["key `modules[0].drive.contact_angle_deg` = 90.0", "(0°, 90°)"],
+        ),
+        (
+            "bad_fixity",
+            edit("end_fixity = \"fixed-supported\"", "end_fixity = \"clamped\""),
+            Some("end_fixity = \"clamped\""),
+            vec!["key `modules[0].drive.end_fixity` = \"clamped\"", "`fixed-free`"],
+        ),
+        // [operating_point]
+        (
+            "unknown_state_variable",
+            edit("v1_ddot = 1.0", "v9_ddot = 1.0"),
+            Some("v9_ddot = 1.0"),
+            vec!["key `operating_point.v9_ddot`", "not a state variable", "v1_ddot"],
+        ),
+        (
+            "nan_state_variable",
+            edit("v2_dot = 0.4", "v2_dot = nan"),
+            Some("v2_dot = nan"),
+            vec!["key `operating_point.v2_dot` = nan", "finite"],
+        ),
     ];
     for (name, content, line_text, needles) in &cases {
         assert_ne!(content, &good, "{name}: the replacement did not apply");
