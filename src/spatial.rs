@@ -152,125 +152,19 @@ impl<T: RealField + Copy> Transform<T> {
         Force { angular: self.rotation * f.angular + self.translation.cross(&lin), linear: lin }
     }
 
-    /// A child-frame inertia in parent coordinates: rotated into the parent's axes (R I_o Rᵀ,
-    /// R h), then moved to the parent's origin by [`Translation::inertia_to_parent`].
+    /// A child-frame inertia in parent coordinates: m, h' = R h + m p and
+    /// I' = R I Rᵀ + 2 (h'·p) 1 − p h'ᵀ − h' pᵀ + m (|p|² 1 − p pᵀ)
+    /// (the parallel-axis theorem, written with the first moment so that nothing is divided).
     pub fn inertia_to_parent(&self, i: &Inertia<T>) -> Inertia<T> {
-        let r = &self.rotation;
-        let rotated =
-            Inertia { mass: i.mass, first_moment: r * i.first_moment, rotational: r * i.rotational * r.transpose() };
-        Translation(self.translation).inertia_to_parent(&rotated)
-    }
-}
-
-/// A transform without rotation, x_parent = x_child + p: what a translation joint whose frame is
-/// not rotated from its parent's is. The same maps as [`Transform`]'s with R = 1, with the
-/// rotation's arithmetic left out (the recursive algorithms use it for such joints).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Translation<T: RealField + Copy>(pub Vector3<T>);
-
-impl<T: RealField + Copy> Translation<T> {
-    /// A parent-frame motion in child coordinates: (ω, v − p × ω).
-    #[inline]
-    pub fn motion_to_child(&self, m: &Motion<T>) -> Motion<T> {
-        Motion { angular: m.angular, linear: m.linear - self.0.cross(&m.angular) }
-    }
-
-    /// A child-frame force in parent coordinates: (n + p × f, f).
-    #[inline]
-    pub fn force_to_parent(&self, f: &Force<T>) -> Force<T> {
-        Force { angular: f.angular + self.0.cross(&f.linear), linear: f.linear }
-    }
-
-    /// An inertia about the child's origin, in the parent's axes, moved to the parent's origin:
-    /// m, h' = h + m p and I' = I + 2 (h·p) 1 − p hᵀ − h pᵀ + m (|p|² 1 − p pᵀ) (the
-    /// parallel-axis theorem, written with the first moment so that nothing is divided).
-    pub fn inertia_to_parent(&self, i: &Inertia<T>) -> Inertia<T> {
-        let (m, h, p) = (i.mass, &i.first_moment, &self.0);
+        let (m, r, p) = (i.mass, &self.rotation, &self.translation);
+        let h = r * i.first_moment; // R h, the first moment about the child origin in parent axes
         let two = T::one() + T::one();
-        let rotational = i.rotational + Matrix3::identity() * (two * h.dot(p) + m * p.norm_squared())
+        let rotational = r * i.rotational * r.transpose()
+            + Matrix3::identity() * (two * h.dot(p) + m * p.norm_squared())
             - p * h.transpose()
             - h * p.transpose()
             - p * p.transpose() * m;
         Inertia { mass: m, first_moment: h + p * m, rotational }
-    }
-}
-
-/// A rotation by an angle about a coordinate axis followed by a translation,
-/// x_parent = R_k(θ) x_child + p: what a rotation joint about x, y or z whose frame is not
-/// rotated from its parent's is. The same maps as [`Transform`]'s, with R's zeros and ones left
-/// out of the arithmetic (the recursive algorithms use it for such joints).
-/// The axis is the constant K: 0 (x), 1 (y) or 2 (z), so that the indices below are known
-/// when compiling.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct AxisRotation<T: RealField + Copy, const K: usize> {
-    /// cos θ.
-    pub cos: T,
-    /// sin θ.
-    pub sin: T,
-    /// p [m].
-    pub translation: Vector3<T>,
-}
-
-impl<T: RealField + Copy, const K: usize> AxisRotation<T, K> {
-    /// The plane the rotation turns: (i, j) with (i, j, K) cyclic.
-    #[inline]
-    fn plane(&self) -> (usize, usize) {
-        ((K + 1) % 3, (K + 2) % 3)
-    }
-
-    /// R v.
-    #[inline]
-    fn rotate(&self, v: &Vector3<T>) -> Vector3<T> {
-        let ((i, j), (c, s)) = (self.plane(), (self.cos, self.sin));
-        let mut out = *v;
-        out[i] = c * v[i] - s * v[j];
-        out[j] = s * v[i] + c * v[j];
-        out
-    }
-
-    /// Rᵀ v.
-    #[inline]
-    fn rotate_back(&self, v: &Vector3<T>) -> Vector3<T> {
-        let ((i, j), (c, s)) = (self.plane(), (self.cos, self.sin));
-        let mut out = *v;
-        out[i] = c * v[i] + s * v[j];
-        out[j] = c * v[j] - s * v[i];
-        out
-    }
-
-    /// A parent-frame motion in child coordinates: (Rᵀ ω, Rᵀ (v − p × ω)).
-    #[inline]
-    pub fn motion_to_child(&self, m: &Motion<T>) -> Motion<T> {
-        Motion {
-            angular: self.rotate_back(&m.angular),
-            linear: self.rotate_back(&(m.linear - self.translation.cross(&m.angular))),
-        }
-    }
-
-    /// A child-frame force in parent coordinates: (R n + p × R f, R f).
-    #[inline]
-    pub fn force_to_parent(&self, f: &Force<T>) -> Force<T> {
-        let lin = self.rotate(&f.linear);
-        Force { angular: self.rotate(&f.angular) + self.translation.cross(&lin), linear: lin }
-    }
-
-    /// A child-frame inertia in parent coordinates: R I_o Rᵀ (rows, then columns, of the plane
-    /// turned) and R h, then [`Translation::inertia_to_parent`].
-    pub fn inertia_to_parent(&self, i: &Inertia<T>) -> Inertia<T> {
-        let ((a, b), (c, s)) = (self.plane(), (self.cos, self.sin));
-        let mut r = i.rotational;
-        for col in 0..3 {
-            let (x, y) = (r[(a, col)], r[(b, col)]);
-            r[(a, col)] = c * x - s * y;
-            r[(b, col)] = s * x + c * y;
-        }
-        for row in 0..3 {
-            let (x, y) = (r[(row, a)], r[(row, b)]);
-            r[(row, a)] = c * x - s * y;
-            r[(row, b)] = s * x + c * y;
-        }
-        let rotated = Inertia { mass: i.mass, first_moment: self.rotate(&i.first_moment), rotational: r };
-        Translation(self.translation).inertia_to_parent(&rotated)
     }
 }
 
@@ -343,51 +237,6 @@ mod tests {
         let a = x.force_to_parent(&i.times(&v));
         let b = x.inertia_to_parent(&i).times(&x.motion_to_parent(&v));
         assert!((a.angular - b.angular).norm() < 1e-14 && (a.linear - b.linear).norm() < 1e-14);
-    }
-
-    /// A motion, a force and an inertia with no special structure.
-    fn vectors() -> (Motion<f64>, Force<f64>, Inertia<f64>) {
-        let m = Motion { angular: Vector3::new(0.1, 2.0, -0.3), linear: Vector3::new(1.0, -0.5, 0.25) };
-        let f = Force { angular: Vector3::new(-1.0, 0.4, 2.0), linear: Vector3::new(0.3, 0.2, -0.9) };
-        let i = Inertia::from_com(
-            2.5,
-            Vector3::new(0.1, 0.05, -0.2),
-            Matrix3::new(0.3, 0.01, 0.0, 0.01, 0.2, 0.02, 0.0, 0.02, 0.25),
-        );
-        (m, f, i)
-    }
-
-    #[test]
-    fn a_translation_maps_as_a_transform_without_rotation() {
-        let p = Vector3::new(0.2, -0.4, 0.9);
-        let (t, x) = (Translation(p), Transform { rotation: Matrix3::identity(), translation: p });
-        let (m, f, i) = vectors();
-        // the same arithmetic less multiplications by exact ones and zeros: equal to rounding
-        assert!((t.motion_to_child(&m).linear - x.motion_to_child(&m).linear).norm() < 1e-15);
-        assert!((t.force_to_parent(&f).angular - x.force_to_parent(&f).angular).norm() < 1e-15);
-        assert!((t.inertia_to_parent(&i).rotational - x.inertia_to_parent(&i).rotational).norm() < 1e-15);
-    }
-
-    #[test]
-    fn an_axis_rotation_maps_as_its_transform() {
-        let p = Vector3::new(0.2, -0.4, 0.9);
-        let (m, f, i) = vectors();
-        fn check<const K: usize>(p: Vector3<f64>, m: Motion<f64>, f: Force<f64>, i: Inertia<f64>) {
-            let (axis, theta) = (K, 0.7f64);
-            let r = *Rotation3::from_axis_angle(&Vector3::ith_axis(axis), theta).matrix();
-            let x = Transform { rotation: r, translation: p };
-            let a = AxisRotation::<f64, K> { cos: theta.cos(), sin: theta.sin(), translation: p };
-            // the same products less those with exact zeros and ones: equal to a few roundings
-            let (m1, m2) = (a.motion_to_child(&m), x.motion_to_child(&m));
-            assert!((m1.angular - m2.angular).norm() + (m1.linear - m2.linear).norm() < 1e-14, "axis {axis}");
-            let (f1, f2) = (a.force_to_parent(&f), x.force_to_parent(&f));
-            assert!((f1.angular - f2.angular).norm() + (f1.linear - f2.linear).norm() < 1e-14, "axis {axis}");
-            let (i1, i2) = (a.inertia_to_parent(&i), x.inertia_to_parent(&i));
-            assert!((i1.rotational - i2.rotational).norm() + (i1.first_moment - i2.first_moment).norm() < 1e-14);
-        }
-        check::<0>(p, m, f, i);
-        check::<1>(p, m, f, i);
-        check::<2>(p, m, f, i);
     }
 
     #[test]

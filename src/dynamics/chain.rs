@@ -18,7 +18,7 @@
 use nalgebra::{DMatrix, DVector, Matrix3, RealField, Vector3, convert};
 
 use crate::model::{Chain, JointKind};
-use crate::spatial::{AxisRotation, Force, Inertia, Motion, Transform, Translation};
+use crate::spatial::{Force, Inertia, Motion, Transform};
 
 /// One module's constants in the workspace's scalar type.
 #[derive(Debug, Clone, Copy)]
@@ -32,37 +32,9 @@ struct Joint<T: RealField + Copy> {
     placement_k2: Matrix3<T>,
     /// P a: a translation's direction in the parent frame.
     placement_axis: Vector3<T>,
-    /// What parent_from_body is, for the maps to skip the arithmetic of R's zeros and ones.
-    frame: Frame,
     inertia: Inertia<T>,
     mass: T,
     com: Vector3<T>,
-}
-
-/// The shape of a module's parent_from_body, fixed by its joint and placement.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Frame {
-    /// A translation with an unrotated placement (P = 1): a pure [`Translation`].
-    Translated,
-    /// A rotation about ±x, ±y or ±z (the index 0, 1, 2) with P = 1: an [`AxisRotation`].
-    AboutAxis(usize),
-    /// Anything else: a general [`Transform`].
-    General,
-}
-
-impl Frame {
-    fn of(kind: JointKind, placement: &Matrix3<f64>, axis: &Vector3<f64>) -> Frame {
-        if *placement != Matrix3::identity() {
-            return Frame::General;
-        }
-        match kind {
-            JointKind::Translation => Frame::Translated,
-            JointKind::Rotation => match (0..3).find(|&k| axis[k] != 0.0) {
-                Some(k) if (0..3).all(|j| j == k || axis[j] == 0.0) => Frame::AboutAxis(k),
-                _ => Frame::General,
-            },
-        }
-    }
 }
 
 /// Scratch memory for the chain algorithms, for one chain and one thread.
@@ -109,7 +81,6 @@ impl<T: RealField + Copy> Workspace<T> {
                     placement_k: m3(&(p * k)),
                     placement_k2: m3(&(p * k * k)),
                     placement_axis: v3(&(p * m.axis)),
-                    frame: Frame::of(m.kind, p, &m.axis),
                     inertia: Inertia::from_com(mass, v3(&m.body.com_m), m3(&m.body.inertia_kg_m2)),
                     mass,
                     com: v3(&m.body.com_m),
@@ -157,50 +128,6 @@ impl<T: RealField + Copy> Joint<T> {
                 rotation: self.placement.rotation,
                 translation: self.placement.translation + self.placement_axis * q,
             },
-        }
-    }
-
-    /// parent_from_body as an [`AxisRotation`] about axis K (its cos and sin read from R, so
-    /// that every map uses the same rotation).
-    #[inline]
-    fn about<const K: usize>(x: &Transform<T>) -> AxisRotation<T, K> {
-        let (i, j) = ((K + 1) % 3, (K + 2) % 3);
-        AxisRotation { cos: x.rotation[(i, i)], sin: x.rotation[(j, i)], translation: x.translation }
-    }
-
-    /// A parent-frame motion in this body's frame, x = parent_from_body.
-    #[inline]
-    fn motion_to_child(&self, x: &Transform<T>, m: &Motion<T>) -> Motion<T> {
-        match self.frame {
-            Frame::Translated => Translation(x.translation).motion_to_child(m),
-            Frame::AboutAxis(0) => Self::about::<0>(x).motion_to_child(m),
-            Frame::AboutAxis(1) => Self::about::<1>(x).motion_to_child(m),
-            Frame::AboutAxis(_) => Self::about::<2>(x).motion_to_child(m),
-            Frame::General => x.motion_to_child(m),
-        }
-    }
-
-    /// A force on this body in the parent's frame, x = parent_from_body.
-    #[inline]
-    fn force_to_parent(&self, x: &Transform<T>, f: &Force<T>) -> Force<T> {
-        match self.frame {
-            Frame::Translated => Translation(x.translation).force_to_parent(f),
-            Frame::AboutAxis(0) => Self::about::<0>(x).force_to_parent(f),
-            Frame::AboutAxis(1) => Self::about::<1>(x).force_to_parent(f),
-            Frame::AboutAxis(_) => Self::about::<2>(x).force_to_parent(f),
-            Frame::General => x.force_to_parent(f),
-        }
-    }
-
-    /// This body's (composite) inertia in the parent's frame, x = parent_from_body.
-    #[inline]
-    fn inertia_to_parent(&self, x: &Transform<T>, i: &Inertia<T>) -> Inertia<T> {
-        match self.frame {
-            Frame::Translated => Translation(x.translation).inertia_to_parent(i),
-            Frame::AboutAxis(0) => Self::about::<0>(x).inertia_to_parent(i),
-            Frame::AboutAxis(1) => Self::about::<1>(x).inertia_to_parent(i),
-            Frame::AboutAxis(_) => Self::about::<2>(x).inertia_to_parent(i),
-            Frame::General => x.inertia_to_parent(i),
         }
     }
 
@@ -258,8 +185,8 @@ pub fn rnea<'w, T: RealField + Copy>(ws: &'w mut Workspace<T>, q: &[T], qd: &[T]
             if i == 0 { (Motion::zero(), base) } else { (ws.velocity[i - 1], ws.acceleration[i - 1]) };
         // forward pass: v_i = X⁻¹ v_{i−1} + S q̇_i,  a_i = X⁻¹ a_{i−1} + S q̈_i + v_i ×ₘ S q̇_i
         let vj = s.scale(qd[i]);
-        let v = joint.motion_to_child(&x, &v_parent) + vj;
-        let a = joint.motion_to_child(&x, &a_parent) + s.scale(qdd[i]) + v.cross_motion(&vj);
+        let v = x.motion_to_child(&v_parent) + vj;
+        let a = x.motion_to_child(&a_parent) + s.scale(qdd[i]) + v.cross_motion(&vj);
         // f_i = I a_i + v_i ×* I v_i
         ws.force[i] = joint.inertia.times(&a) + v.cross_force(&joint.inertia.times(&v));
         ws.velocity[i] = v;
@@ -269,7 +196,7 @@ pub fn rnea<'w, T: RealField + Copy>(ws: &'w mut Workspace<T>, q: &[T], qd: &[T]
     for i in (0..n).rev() {
         ws.tau[i] = ws.joints[i].project(&ws.force[i]);
         if i > 0 {
-            let f = ws.joints[i].force_to_parent(&ws.parent_from_body[i], &ws.force[i]);
+            let f = ws.parent_from_body[i].force_to_parent(&ws.force[i]);
             ws.force[i - 1] += f;
         }
     }
@@ -285,13 +212,13 @@ pub fn gravity<'w, T: RealField + Copy>(ws: &'w mut Workspace<T>, q: &[T]) -> &'
     for i in 0..n {
         let x = ws.joints[i].transform(q[i]);
         ws.parent_from_body[i] = x;
-        a = ws.joints[i].motion_to_child(&x, &a);
+        a = x.motion_to_child(&a);
         ws.force[i] = ws.joints[i].inertia.times(&a);
     }
     for i in (0..n).rev() {
         ws.tau[i] = ws.joints[i].project(&ws.force[i]);
         if i > 0 {
-            let f = ws.joints[i].force_to_parent(&ws.parent_from_body[i], &ws.force[i]);
+            let f = ws.parent_from_body[i].force_to_parent(&ws.force[i]);
             ws.force[i - 1] += f;
         }
     }
@@ -324,7 +251,7 @@ fn crba_at_transforms<T: RealField + Copy>(ws: &mut Workspace<T>) -> &DMatrix<T>
     }
     // composite inertias, outermost first: Ic_{i−1} += X Ic_i
     for i in (1..n).rev() {
-        let c = ws.joints[i].inertia_to_parent(&ws.parent_from_body[i], &ws.composite[i]);
+        let c = ws.parent_from_body[i].inertia_to_parent(&ws.composite[i]);
         ws.composite[i - 1] += c;
     }
     for i in 0..n {
@@ -332,7 +259,7 @@ fn crba_at_transforms<T: RealField + Copy>(ws: &mut Workspace<T>) -> &DMatrix<T>
         let mut f = ws.joints[i].inertia_times_subspace(&ws.composite[i]);
         ws.mass[(i, i)] = ws.joints[i].project(&f);
         for j in (0..i).rev() {
-            f = ws.joints[j + 1].force_to_parent(&ws.parent_from_body[j + 1], &f);
+            f = ws.parent_from_body[j + 1].force_to_parent(&f);
             let m = ws.joints[j].project(&f);
             ws.mass[(i, j)] = m;
             ws.mass[(j, i)] = m;
@@ -349,7 +276,7 @@ pub fn kinetic_energy<T: RealField + Copy>(ws: &mut Workspace<T>, q: &[T], qd: &
     let mut energy = T::zero();
     for i in 0..ws.dof() {
         let joint = ws.joints[i];
-        let v = joint.motion_to_child(&joint.transform(q[i]), &v_parent) + joint.subspace().scale(qd[i]);
+        let v = joint.transform(q[i]).motion_to_child(&v_parent) + joint.subspace().scale(qd[i]);
         energy += v.dot(&joint.inertia.times(&v));
         v_parent = v;
     }
@@ -380,8 +307,7 @@ pub struct NotPositiveDefinite {
 }
 
 /// Forward dynamics q̈ = M(q)⁻¹ (τ − b(q, q̇)) by CRBA, RNEA and an in-place Cholesky solve.
-/// Result: `ws.qdd`; `ws.mass` holds the Cholesky factor U (A = Uᵀ U) in its upper triangle
-/// afterwards.
+/// Result: `ws.qdd`; `ws.mass` holds the Cholesky factor afterwards.
 pub fn forward<'w>(
     ws: &'w mut Workspace<f64>,
     q: &[f64],
@@ -398,43 +324,43 @@ pub fn forward<'w>(
     Ok(&ws.qdd)
 }
 
-/// Solves A x = b for symmetric positive definite A (A = Uᵀ U), overwriting A's upper triangle
-/// with U and b with x. U's column j is row j of the lower factor and lies contiguous in
-/// column-major storage, so every inner loop is a dot product or an axpy of two slices.
-/// Hand-written because nalgebra's Cholesky takes its matrix by value, which would allocate on
-/// every call.
+/// Solves A x = b for symmetric positive definite A, overwriting A's lower triangle with L
+/// (A = L Lᵀ) and b with x. Hand-written because nalgebra's Cholesky takes its matrix by
+/// value, which would allocate on every call.
 fn cholesky_solve_in_place(a: &mut DMatrix<f64>, b: &mut DVector<f64>) -> Result<(), NotPositiveDefinite> {
     let n = b.len();
-    let (a, b) = (a.as_mut_slice(), b.as_mut_slice());
-    let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| p * q).sum::<f64>();
     for j in 0..n {
-        // U[j, j] = √(A[j, j] − |U[0..j, j]|²)
-        let col_j = j * n;
-        let d = a[col_j + j] - dot(&a[col_j..col_j + j], &a[col_j..col_j + j]);
+        let mut d = a[(j, j)];
+        for k in 0..j {
+            d -= a[(j, k)] * a[(j, k)];
+        }
         if d.is_nan() || d <= 0.0 {
             return Err(NotPositiveDefinite { pivot: j });
         }
         let d = d.sqrt();
-        a[col_j + j] = d;
-        let inv = 1.0 / d;
-        // U[j, i] = (A[j, i] − U[0..j, j] · U[0..j, i]) / U[j, j] for i > j
+        a[(j, j)] = d;
         for i in j + 1..n {
-            let (left, right) = a.split_at_mut(i * n);
-            let s = right[j] - dot(&left[col_j..col_j + j], &right[..j]);
-            right[j] = s * inv;
+            let mut s = a[(i, j)];
+            for k in 0..j {
+                s -= a[(i, k)] * a[(j, k)];
+            }
+            a[(i, j)] = s / d;
         }
     }
-    // Uᵀ y = b (columns of U as rows of Uᵀ), then U x = y (column-oriented, backwards)
-    for j in 0..n {
-        let col = &a[j * n..j * n + j];
-        b[j] = (b[j] - dot(col, &b[..j])) / a[j * n + j];
+    // L y = b, then Lᵀ x = y
+    for i in 0..n {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= a[(i, k)] * b[k];
+        }
+        b[i] = s / a[(i, i)];
     }
     for i in (0..n).rev() {
-        b[i] /= a[i * n + i];
-        let x = b[i];
-        for (bk, u) in b[..i].iter_mut().zip(&a[i * n..i * n + i]) {
-            *bk -= u * x;
+        let mut s = b[i];
+        for k in i + 1..n {
+            s -= a[(k, i)] * b[k];
         }
+        b[i] = s / a[(i, i)];
     }
     Ok(())
 }
@@ -492,8 +418,7 @@ pub fn coriolis_matrix<'w>(cw: &'w mut CoriolisWorkspace, q: &[f64], qd: &[f64])
             let (dv, da) = if i == j {
                 (s, v.cross_motion(&s))
             } else {
-                let j = &cw.ws.joints[i];
-                (j.motion_to_child(x, &cw.dv[i - 1]), j.motion_to_child(x, &cw.da[i - 1]))
+                (x.motion_to_child(&cw.dv[i - 1]), x.motion_to_child(&cw.da[i - 1]))
             };
             let da = da + dv.cross_motion(&s.scale(qd[i]));
             cw.df[i] =
@@ -503,7 +428,7 @@ pub fn coriolis_matrix<'w>(cw: &'w mut CoriolisWorkspace, q: &[f64], qd: &[f64])
         }
         // backward: forces of bodies j.. flow to the base; bodies before j add nothing
         for i in (1..n).rev() {
-            let carried = cw.ws.joints[i].force_to_parent(&cw.ws.parent_from_body[i], &cw.df[i]);
+            let carried = cw.ws.parent_from_body[i].force_to_parent(&cw.df[i]);
             cw.df[i - 1] = if i > j { cw.df[i - 1] + carried } else { carried };
         }
         for i in 0..n {
