@@ -83,6 +83,38 @@ pub fn run_symbolic(
     super::emit(&symbolic::format_equations(&eq, notation, numeric_params))
 }
 
+/// `eom --emit LANG`: code evaluating the closed forms of M, C and g.
+pub fn run_emit(
+    model_path: &Path,
+    format: TextOrJson,
+    lang: super::EmitLanguage,
+    numeric_params: bool,
+) -> anyhow::Result<()> {
+    if format == TextOrJson::Json {
+        return Err(UserError("--emit writes source code; drop --format json".into()).into());
+    }
+    let lang = match lang {
+        super::EmitLanguage::Rust => symbolic::Language::Rust,
+        super::EmitLanguage::C => symbolic::Language::C,
+        super::EmitLanguage::Python => symbolic::Language::Python,
+        super::EmitLanguage::Matlab => symbolic::Language::Matlab,
+    };
+    let chain = match super::load_model(model_path)? {
+        Model::Chain(c) => c,
+        Model::Vehicle(_) => {
+            return Err(UserError(
+                "--emit: closed forms are not available for the center-articulated vehicle yet (issue 5); \
+                 they are for serial chains"
+                    .into(),
+            )
+            .into());
+        }
+    };
+    let eq = symbolic::derive_chain(&chain).with_context(|| format!("deriving the equations of `{}`", chain.name))?;
+    let text = symbolic::emit(&eq.code(), lang, numeric_params).map_err(|e| UserError(e.to_string()))?;
+    super::emit(&text)
+}
+
 /// `eom` for a serial chain: M, C, g, b = C q̇ + g and τ = M q̈ + b at the state.
 fn chain(c: &Chain, at: &str, format: TextOrJson) -> anyhow::Result<()> {
     let names = c.coordinate_names();

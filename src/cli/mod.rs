@@ -53,9 +53,13 @@ pub enum Command {
         /// With --symbolic: LaTeX (an align* environment) instead of plain text.
         #[arg(long, requires = "symbolic")]
         latex: bool,
-        /// With --symbolic: substitute the model's parameter values.
-        #[arg(long, requires = "symbolic")]
+        /// With --symbolic or --emit: substitute the model's parameter values.
+        #[arg(long)]
         numeric_params: bool,
+        /// Write functions `mass_matrix(q)`, `coriolis_matrix(q, qd)`, `gravity(q)` evaluating
+        /// the closed forms, in this language, to standard output.
+        #[arg(long, value_enum, conflicts_with_all = ["symbolic", "at"])]
+        emit: Option<EmitLanguage>,
     },
     /// Simulate a scenario: a time series to standard output, or files in --out.
     Simulate {
@@ -141,6 +145,19 @@ pub enum TextOrJson {
     Json,
 }
 
+/// A language `eom --emit` writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum EmitLanguage {
+    /// Rust items (a `Params` struct unless --numeric-params, three functions).
+    Rust,
+    /// C99 (`struct modyn_params` unless --numeric-params, three functions writing `out`).
+    C,
+    /// Python 3 (three functions returning nested lists).
+    Python,
+    /// MATLAB / Octave (a function file returning [M, C, G]).
+    Matlab,
+}
+
 /// CSV or JSON.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum CsvOrJson {
@@ -159,9 +176,13 @@ pub struct UserError(pub String);
 pub fn run(args: Args) -> anyhow::Result<()> {
     match args.command {
         Command::Check { model, scenario } => check::run(&model, scenario.as_deref()),
-        Command::Eom { model, at, format, symbolic, latex, numeric_params } => {
-            if symbolic {
+        Command::Eom { model, at, format, symbolic, latex, numeric_params, emit } => {
+            if let Some(lang) = emit {
+                eom::run_emit(&model, format, lang, numeric_params)
+            } else if symbolic {
                 eom::run_symbolic(&model, &at, format, latex, numeric_params)
+            } else if numeric_params {
+                Err(UserError("--numeric-params goes with --symbolic or --emit".into()).into())
             } else {
                 eom::run(&model, &at, format)
             }

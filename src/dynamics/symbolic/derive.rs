@@ -414,6 +414,17 @@ fn symmetric_inertia(t: &mut Table, name: &str, ln: &str, inertia: &Matrix3<f64>
 }
 
 impl ChainEquations {
+    /// M, C and g for code generation ([`super::emit()`]).
+    pub fn code(&self) -> super::emit::EomCode<'_> {
+        super::emit::EomCode {
+            model: &self.model,
+            symbols: &self.symbols,
+            mass: super::emit::Entries::matrix(self.mass.clone()),
+            coriolis: super::emit::Entries::matrix(self.coriolis.clone()),
+            gravity: super::emit::Entries::vector(self.gravity.clone()),
+        }
+    }
+
     /// Number of coordinates.
     pub fn dof(&self) -> usize {
         self.tau.len()

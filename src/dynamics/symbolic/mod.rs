@@ -24,11 +24,13 @@
 //! ```
 
 pub mod derive;
+pub mod emit;
 pub mod expr;
 pub mod print;
 pub mod rational;
 
 pub use derive::{ChainEquations, Param, ParamKind, SymbolicError, Symbols, derive_chain};
+pub use emit::{BadName, Entries, EomCode, Language, emit};
 pub use expr::{Coefficient, Expr, Monomial, Poly, Var, VarKind};
 pub use print::{Notation, format_equations, format_poly};
 pub use rational::Rational;

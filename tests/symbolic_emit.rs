@@ -1,0 +1,276 @@
+//! `eom --emit`: the generated Python, Rust and C, run by their own toolchains, evaluate to what
+//! the numeric engine computes (CRBA, the Christoffel Coriolis matrix, the gravity vector) at
+//! pseudo-random states. A missing toolchain skips its language with a note on stderr.
+
+use std::path::Path;
+use std::process::Command;
+
+use modyn::dynamics::chain::{CoriolisWorkspace, Workspace, coriolis_matrix, crba, gravity};
+use modyn::dynamics::symbolic::{Language, derive_chain, emit};
+use modyn::model::{Chain, JointKind, Model, load};
+
+/// The generated code evaluates the same closed forms as `Expr::eval` (the same terms, summed in
+/// the same order, in f64), and those agree with the recursions to ~1e-15 relative
+/// (tests/symbolic_chain.rs); literals are printed round-trip exact. 1e-12 relative to the
+/// quantity's largest entry leaves the same margin as there while any wrong term is O(1) off.
+const TOL: f64 = 1e-12;
+
+/// The chain models checked: every shipped chain but `six-module`, whose rotated placements make
+/// its closed forms thousands of terms long (seconds to derive in a debug build; its closed forms
+/// are checked against the engine in tests/symbolic_chain.rs). `r6` (a general 6-axis arm, 1.1 MB
+/// of Rust) is run through Python only: compiling it takes rustc and cc over ten seconds.
+const MODELS: [&str; 7] = ["pendulum", "planar-2link", "lift", "trttr", "trttr-demining", "trttrr", "r6"];
+
+/// The models whose generated Rust and C are compiled.
+fn compiled() -> Vec<Chain> {
+    chains().into_iter().filter(|c| c.name != "r6").collect()
+}
+
+fn chains() -> Vec<Chain> {
+    MODELS
+        .iter()
+        .map(|m| {
+            let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("models").join(format!("{m}.toml"));
+            match load(&path).unwrap().0 {
+                Model::Chain(c) => c,
+                Model::Vehicle(_) => panic!("{m} is not a chain"),
+            }
+        })
+        .collect()
+}
+
+/// splitmix64, uniform in [−1, 1).
+struct Rng(u64);
+
+impl Rng {
+    fn sym(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 * (2.0 / 9_007_199_254_740_992.0) - 1.0
+    }
+}
+
+/// A few states of `c`: (q, q̇).
+fn states(c: &Chain) -> Vec<(Vec<f64>, Vec<f64>)> {
+    let mut rng = Rng(11);
+    (0..4)
+        .map(|_| {
+            let q = c
+                .modules
+                .iter()
+                .map(|m| if m.kind == JointKind::Rotation { 3.0 * rng.sym() } else { 0.5 * rng.sym() })
+                .collect();
+            let qd = (0..c.dof()).map(|_| 2.0 * rng.sym()).collect();
+            (q, qd)
+        })
+        .collect()
+}
+
+/// M (row-major), C (row-major), g at each state by the numeric engine, concatenated.
+fn numeric(c: &Chain) -> Vec<Vec<f64>> {
+    let mut ws = Workspace::new(c);
+    let mut cw = CoriolisWorkspace::new(c);
+    states(c)
+        .iter()
+        .map(|(q, qd)| {
+            let mut out: Vec<f64> = crba(&mut ws, q).transpose().as_slice().to_vec();
+            out.extend_from_slice(coriolis_matrix(&mut cw, q, qd).transpose().as_slice());
+            out.extend_from_slice(gravity(&mut ws, q).as_slice());
+            out
+        })
+        .collect()
+}
+
+/// Compares the printed numbers (one per line, states in order, each M, C, g) with [`numeric`].
+fn compare(what: &str, c: &Chain, printed: &str) {
+    let got: Vec<f64> = printed.split_whitespace().map(|x| x.parse().unwrap()).collect();
+    let expect = numeric(c);
+    let n = c.dof();
+    assert_eq!(got.len(), expect.len() * (2 * n * n + n), "{what} {}: count", c.name);
+    for (s, (chunk, want)) in got.chunks(2 * n * n + n).zip(&expect).enumerate() {
+        for (range, part) in [(0..n * n, "M"), (n * n..2 * n * n, "C"), (2 * n * n..2 * n * n + n, "g")] {
+            let scale = want[range.clone()].iter().fold(1e-300f64, |a, x| a.max(x.abs()));
+            for k in range {
+                assert!(
+                    (chunk[k] - want[k]).abs() <= TOL * scale,
+                    "{what} {} state {s}: {part} entry {k}: generated {} vs numeric {} (scale {scale})",
+                    c.name,
+                    chunk[k],
+                    want[k]
+                );
+            }
+        }
+    }
+}
+
+fn have(tool: &str) -> bool {
+    let found = Command::new(tool).arg("--version").output().is_ok_and(|o| o.status.success());
+    if !found {
+        eprintln!("note: `{tool}` is not on PATH; skipping its generated-code check");
+    }
+    found
+}
+
+fn run(cmd: &mut Command) -> String {
+    let out = cmd.output().unwrap();
+    assert!(out.status.success(), "{cmd:?} failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn list(x: &[f64], open: &str, close: &str) -> String {
+    let items: Vec<String> = x.iter().map(|v| format!("{v:?}")).collect();
+    format!("{open}{}{close}", items.join(", "))
+}
+
+#[test]
+fn generated_python_equals_the_numeric_engine() {
+    if !have("python3") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    for c in chains() {
+        let eq = derive_chain(&c).unwrap();
+        for numeric_params in [false, true] {
+            let module = format!("eom_{}_{numeric_params}", c.name.replace('-', "_"));
+            std::fs::write(
+                dir.path().join(format!("{module}.py")),
+                emit(&eq.code(), Language::Python, numeric_params).unwrap(),
+            )
+            .unwrap();
+            let mut driver = format!("import {module} as e\n");
+            for (q, qd) in states(&c) {
+                let (q, qd) = (list(&q, "[", "]"), list(&qd, "[", "]"));
+                driver.push_str(&format!(
+                    "for x in [v for r in e.mass_matrix({q}) for v in r] + [v for r in e.coriolis_matrix({q}, {qd}) \
+                     for v in r] + e.gravity({q}):\n    print(repr(float(x)))\n"
+                ));
+            }
+            let printed = run(Command::new("python3").arg("-c").arg(&driver).current_dir(dir.path()));
+            compare(&format!("python (numeric params {numeric_params})"), &c, &printed);
+        }
+    }
+}
+
+#[test]
+fn generated_rust_compiles_and_equals_the_numeric_engine() {
+    if !have("rustc") {
+        return;
+    }
+    // one file, one module per model and variant, one rustc run
+    let dir = tempfile::tempdir().unwrap();
+    let cs = compiled();
+    let mut src = String::new();
+    let mut main = String::from("fn main() {\n    let show = |x: &[f64]| for v in x { println!(\"{v:?}\"); };\n");
+    for (k, c) in cs.iter().enumerate() {
+        let eq = derive_chain(c).unwrap();
+        for numeric_params in [false, true] {
+            let m = format!("m{k}_{numeric_params}");
+            src.push_str(&format!(
+                "#[allow(dead_code)]\nmod {m} {{\n{}}}\n",
+                emit(&eq.code(), Language::Rust, numeric_params).unwrap()
+            ));
+            let p = if numeric_params { String::new() } else { format!(", &{m}::Params::default()") };
+            for (q, qd) in states(c) {
+                let (q, qd) = (list(&q, "[", "]"), list(&qd, "[", "]"));
+                main.push_str(&format!(
+                    "    show({m}::mass_matrix(&{q}{p}).as_flattened());\n    show({m}::coriolis_matrix(&{q}, \
+                     &{qd}{p}).as_flattened());\n    show(&{m}::gravity(&{q}{p}));\n"
+                ));
+            }
+        }
+    }
+    src.push_str(&main);
+    src.push_str("}\n");
+    let file = dir.path().join("emitted.rs");
+    std::fs::write(&file, &src).unwrap();
+    let exe = dir.path().join("emitted");
+    run(Command::new("rustc").args(["--edition", "2021", "-C", "opt-level=0", "-o"]).arg(&exe).arg(&file));
+    let printed = run(&mut Command::new(&exe));
+    // split the output by model and variant: each prints states × (2n² + n) numbers
+    let mut numbers = printed.lines();
+    for c in &cs {
+        let n = c.dof();
+        let per = states(c).len() * (2 * n * n + n);
+        for numeric_params in [false, true] {
+            let chunk: Vec<&str> = numbers.by_ref().take(per).collect();
+            compare(&format!("rust (numeric params {numeric_params})"), c, &chunk.join("\n"));
+        }
+    }
+}
+
+#[test]
+fn generated_c_compiles_and_equals_the_numeric_engine() {
+    if !have("cc") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    for c in compiled() {
+        let eq = derive_chain(&c).unwrap();
+        let n = c.dof();
+        for numeric_params in [false, true] {
+            let mut src = emit(&eq.code(), Language::C, numeric_params).unwrap();
+            src.push_str(&format!(
+                "#include <stdio.h>\nstatic void show(const double *x, int k) {{ for (int i = 0; i < k; ++i) \
+                 printf(\"%.17g\\n\", x[i]); }}\nint main(void) {{\n    double m[{n}][{n}], c[{n}][{n}], g[{n}];\n"
+            ));
+            let p = if numeric_params { "" } else { ", &modyn_default_params" };
+            for (q, qd) in states(&c) {
+                let (q, qd) = (list(&q, "{", "}"), list(&qd, "{", "}"));
+                src.push_str(&format!(
+                    "    {{ const double q[{n}] = {q}, qd[{n}] = {qd};\n      mass_matrix(q{p}, m); \
+                     coriolis_matrix(q, qd{p}, c); gravity(q{p}, g);\n      show(&m[0][0], {nn}); show(&c[0][0], \
+                     {nn}); show(g, {n}); }}\n",
+                    nn = n * n
+                ));
+            }
+            src.push_str("    return 0;\n}\n");
+            let file = dir.path().join(format!("{}_{numeric_params}.c", c.name));
+            std::fs::write(&file, &src).unwrap();
+            let exe = dir.path().join(format!("{}_{numeric_params}", c.name));
+            run(Command::new("cc")
+                .args(["-std=c99", "-Wall", "-Werror", "-Wno-unused", "-o"])
+                .arg(&exe)
+                .arg(&file)
+                .arg("-lm"));
+            compare(&format!("c (numeric params {numeric_params})"), &c, &run(&mut Command::new(&exe)));
+        }
+    }
+}
+
+#[test]
+fn generated_matlab_has_the_three_functions_and_one_based_indices() {
+    // no MATLAB or Octave here to run it: check its shape
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/planar-2link.toml");
+    let Model::Chain(c) = load(&path).unwrap().0 else { panic!() };
+    let text = emit(&derive_chain(&c).unwrap().code(), Language::Matlab, false).unwrap();
+    assert!(text.starts_with("function [M, C, G] = planar_2link_eom(q, qd, p)\n"), "{text}");
+    for f in
+        ["function out = mass_matrix(q, p)", "function out = coriolis_matrix(q, qd, p)", "function out = gravity(q, p)"]
+    {
+        assert!(text.contains(f), "{f}\n{text}");
+    }
+    assert!(text.contains("cos_q1 = cos(q(2));") && !text.contains("q[") && !text.contains("q(0)"), "{text}");
+}
+
+#[test]
+fn cli_emits_python_with_numeric_params() {
+    let out = Command::new(env!("CARGO_BIN_EXE_modyn"))
+        .args(["eom", "models/pendulum.toml", "--emit", "python", "--numeric-params"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("def mass_matrix(q):") && text.contains("def coriolis_matrix(q, qd):"), "{text}");
+    assert!(text.contains("def gravity(q):"), "{text}");
+    // --numeric-params alone is a user error, not a silent no-op
+    let out = Command::new(env!("CARGO_BIN_EXE_modyn"))
+        .args(["eom", "models/pendulum.toml", "--numeric-params"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+}
