@@ -241,7 +241,12 @@ fn cli_prints_the_grouped_equations() {
     assert!(String::from_utf8(out.stdout).unwrap().contains("+ 0.32 q2_ddot"));
     let out = run(&["eom", "models/pendulum.toml", "--symbolic", "--latex"]);
     assert!(String::from_utf8(out.stdout).unwrap().starts_with("\\begin{align*}"));
-    // the vehicle has no closed forms yet: a user error (exit 1), not a crash
+    // the vehicle's reduced forms, as (numerator) / (denominator)
     let out = run(&["eom", "models/articulated-inspection.toml", "--symbolic"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("M_bar[theta][theta] = (") && text.contains(") / (r^2 (L1 cos(theta) + L2)^2)"), "{text}");
+    // a model that does not load is a user error (exit 1), not a crash
+    let out = run(&["eom", "models/no-such-model.toml", "--symbolic"]);
     assert_eq!(out.status.code(), Some(1));
 }

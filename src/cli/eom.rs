@@ -67,20 +67,18 @@ pub fn run_symbolic(
     if format == TextOrJson::Json {
         return Err(UserError("--symbolic prints text (or LaTeX with --latex); drop --format json".into()).into());
     }
-    let chain = match super::load_model(model_path)? {
-        Model::Chain(c) => c,
-        Model::Vehicle(_) => {
-            return Err(UserError(
-                "--symbolic: closed forms are not available for the center-articulated vehicle yet (issue 5); \
-                 they are for serial chains"
-                    .into(),
-            )
-            .into());
-        }
-    };
-    let eq = symbolic::derive_chain(&chain).with_context(|| format!("deriving the equations of `{}`", chain.name))?;
     let notation = if latex { symbolic::Notation::Latex } else { symbolic::Notation::Text };
-    super::emit(&symbolic::format_equations(&eq, notation, numeric_params))
+    match super::load_model(model_path)? {
+        Model::Chain(chain) => {
+            let eq = symbolic::derive_chain(&chain)
+                .with_context(|| format!("deriving the equations of `{}`", chain.name))?;
+            super::emit(&symbolic::format_equations(&eq, notation, numeric_params))
+        }
+        Model::Vehicle(v) => {
+            let eq = symbolic::derive_vehicle(&v).with_context(|| format!("deriving the equations of `{}`", v.name))?;
+            super::emit(&symbolic::format_vehicle(&eq, notation, numeric_params))
+        }
+    }
 }
 
 /// `eom --emit LANG`: code evaluating the closed forms of M, C and g.
@@ -99,19 +97,18 @@ pub fn run_emit(
         super::EmitLanguage::Python => symbolic::Language::Python,
         super::EmitLanguage::Matlab => symbolic::Language::Matlab,
     };
-    let chain = match super::load_model(model_path)? {
-        Model::Chain(c) => c,
-        Model::Vehicle(_) => {
-            return Err(UserError(
-                "--emit: closed forms are not available for the center-articulated vehicle yet (issue 5); \
-                 they are for serial chains"
-                    .into(),
-            )
-            .into());
+    let text = match super::load_model(model_path)? {
+        Model::Chain(chain) => {
+            let eq = symbolic::derive_chain(&chain)
+                .with_context(|| format!("deriving the equations of `{}`", chain.name))?;
+            symbolic::emit(&eq.code(), lang, numeric_params)
         }
-    };
-    let eq = symbolic::derive_chain(&chain).with_context(|| format!("deriving the equations of `{}`", chain.name))?;
-    let text = symbolic::emit(&eq.code(), lang, numeric_params).map_err(|e| UserError(e.to_string()))?;
+        Model::Vehicle(v) => {
+            let eq = symbolic::derive_vehicle(&v).with_context(|| format!("deriving the equations of `{}`", v.name))?;
+            symbolic::emit(&eq.code(), lang, numeric_params)
+        }
+    }
+    .map_err(|e| UserError(e.to_string()))?;
     super::emit(&text)
 }
 

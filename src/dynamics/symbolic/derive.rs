@@ -36,6 +36,8 @@ pub enum ParamKind {
     Placement,
     /// An entry of a body's inertia tensor about its centre of mass [kg·m²].
     Inertia,
+    /// Another length: the vehicle's joint-to-axle distances, its wheel radius [m].
+    Length,
     /// Gravitational acceleration, or one of its components [m/s²].
     Gravity,
     /// A dimensionless constant of the model: an entry of a joint axis or of a placement
@@ -102,6 +104,10 @@ pub enum SymbolicError {
     /// A coefficient left the i128 range (not seen on any chain of practical size).
     #[error("an exact coefficient overflowed i128 while deriving `{0}`; the chain is too long for exact arithmetic")]
     Overflow(String),
+    /// A reduced form still depends on a coordinate it must not (the vehicle's heading or
+    /// position): a derivation error, reported rather than printed.
+    #[error("the reduced equations of `{0}` still depend on a dependent coordinate")]
+    NotReduced(String),
     /// A model constant is not finite.
     #[error("module `{module}`: {what} is not finite")]
     NotFinite {
@@ -333,30 +339,8 @@ pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
     }
 
     // M_ij = ∂²T/∂q̇_i∂q̇_j (upper triangle, mirrored)
-    let mut mass = vec![vec![Expr::zero(); n]; n];
-    let dt: Vec<Expr> = (0..n).map(|i| kinetic.diff(Var::qd(i))).collect();
-    for i in 0..n {
-        for j in i..n {
-            let mij = dt[i].diff(Var::qd(j));
-            mass[j][i] = mij.clone();
-            mass[i][j] = mij;
-        }
-    }
-    // dm[k][i][j] = ∂M_ij/∂q_k
-    let dm: Vec<Vec<Vec<Expr>>> =
-        (0..n).map(|k| mass.iter().map(|row| row.iter().map(|e| e.diff_q(k)).collect()).collect()).collect();
-    let coriolis: Vec<Vec<Expr>> = (0..n)
-        .map(|i| {
-            (0..n)
-                .map(|j| {
-                    (0..n).fold(Expr::zero(), |acc, k| {
-                        let gamma_ijk = dm[k][i][j].add(&dm[j][i][k]).sub(&dm[i][j][k]).scale(half);
-                        acc.add(&gamma_ijk.mul(&Expr::var(Var::qd(k))))
-                    })
-                })
-                .collect()
-        })
-        .collect();
+    let mass = mass_matrix(&kinetic, n);
+    let coriolis = christoffel(&mass);
     let gravity: Vec<Expr> = (0..n).map(|i| potential.diff_q(i)).collect();
     let tau: Vec<Expr> = (0..n)
         .map(|i| {
@@ -389,6 +373,41 @@ pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
         gravity,
         tau,
     })
+}
+
+/// M = ∂²T/∂q̇² (n × n, symmetric) of a kinetic energy T over `n` coordinates.
+pub fn mass_matrix(kinetic: &Expr, n: usize) -> Vec<Vec<Expr>> {
+    let mut mass = vec![vec![Expr::zero(); n]; n];
+    let dt: Vec<Expr> = (0..n).map(|i| kinetic.diff(Var::qd(i))).collect();
+    for i in 0..n {
+        for j in i..n {
+            let mij = dt[i].diff(Var::qd(j));
+            mass[j][i] = mij.clone();
+            mass[i][j] = mij;
+        }
+    }
+    mass
+}
+
+/// The Christoffel C(q, q̇) of a mass matrix: C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k.
+pub fn christoffel(mass: &[Vec<Expr>]) -> Vec<Vec<Expr>> {
+    let n = mass.len();
+    let half = Rational::new(1, 2);
+    // dm[k][i][j] = ∂M_ij/∂q_k
+    let dm: Vec<Vec<Vec<Expr>>> =
+        (0..n).map(|k| mass.iter().map(|row| row.iter().map(|e| e.diff_q(k)).collect()).collect()).collect();
+    (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| {
+                    (0..n).fold(Expr::zero(), |acc, k| {
+                        let gamma_ijk = dm[k][i][j].add(&dm[j][i][k]).sub(&dm[i][j][k]).scale(half);
+                        acc.add(&gamma_ijk.mul(&Expr::var(Var::qd(k))))
+                    })
+                })
+                .collect()
+        })
+        .collect()
 }
 
 /// [a]×.

@@ -475,6 +475,24 @@ impl<C: Coefficient> Poly<C> {
         Poly::from_terms(raw)
     }
 
+    /// Every variable `v` for which `f(v)` is `Some(p)` replaced by `p`, all at once (the
+    /// replacements are not substituted into again): composition of polynomials, e.g. q̇ = J η̇.
+    pub fn compose(&self, f: impl Fn(Var) -> Option<Poly<C>>) -> Poly<C> {
+        let mut out = Poly::zero();
+        for (m, c) in &self.terms {
+            let mut kept = Vec::new();
+            let mut term = Poly::constant(*c);
+            for &(v, e) in &m.0 {
+                match f(v) {
+                    Some(p) => (0..e).for_each(|_| term = term.mul(&p)),
+                    None => kept.push((v, e)),
+                }
+            }
+            out = out.add(&term.mul(&Poly { terms: vec![(Monomial(kept), C::int(1))] }));
+        }
+        out
+    }
+
     /// Groups the terms by their factors of the kinds `pick` selects: Σ key · coefficient, the
     /// keys in canonical order, each coefficient a polynomial free of those kinds.
     pub fn group_by(&self, pick: impl Fn(VarKind) -> bool) -> Vec<(Monomial, Poly<C>)> {
@@ -532,6 +550,16 @@ impl Expr {
     /// The rational r.
     pub fn rational(num: i64, den: i64) -> Expr {
         Poly::constant(Rational::new(i128::from(num), i128::from(den)))
+    }
+
+    /// Exact numbers for some parameters (`values[k]` for parameter k, `None` keeps it a
+    /// symbol): the result stays exact, so closed forms can be compared structurally with a
+    /// paper's numeric ones.
+    pub fn substitute_exact(&self, values: &[Option<Rational>]) -> Expr {
+        self.compose(|v| match (v.kind, values.get(v.index as usize)) {
+            (VarKind::Param, Some(Some(x))) => Some(Poly::constant(*x)),
+            _ => None,
+        })
     }
 }
 

@@ -28,9 +28,11 @@ pub mod emit;
 pub mod expr;
 pub mod print;
 pub mod rational;
+pub mod vehicle;
 
 pub use derive::{ChainEquations, Param, ParamKind, SymbolicError, Symbols, derive_chain};
 pub use emit::{BadName, Entries, EomCode, Language, emit};
 pub use expr::{Coefficient, Expr, Monomial, Poly, Var, VarKind};
-pub use print::{Notation, format_equations, format_poly};
+pub use print::{Notation, format_equations, format_poly, format_vehicle};
 pub use rational::Rational;
+pub use vehicle::{VehicleEquations, derive_vehicle};

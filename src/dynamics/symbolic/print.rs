@@ -9,6 +9,7 @@ use std::fmt::Write;
 use super::derive::{ChainEquations, ParamKind, Symbols};
 use super::expr::{Coefficient, Monomial, Poly, Var, VarKind};
 use super::rational::Rational;
+use super::vehicle::VehicleEquations;
 use crate::model::JointKind;
 
 /// Output notation.
@@ -111,8 +112,15 @@ fn significant(x: f64, digits: usize) -> String {
     if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
 }
 
-/// `q1` → `q_{1}` (letters then digits), anything else upright.
+/// Greek letters a coordinate may be named after (`theta`, `phi_b`).
+const GREEK: [&str; 8] = ["alpha", "beta", "gamma", "theta", "phi", "psi", "eta", "varphi"];
+
+/// `q1` → `q_{1}` (letters then digits), `phi_b` → `\phi_{b}`, anything else upright.
 fn latex_coordinate(name: &str) -> String {
+    let (head, tail) = name.split_once('_').unwrap_or((name, ""));
+    if GREEK.contains(&head) && tail.chars().all(|c| c.is_ascii_alphanumeric()) {
+        return if tail.is_empty() { format!("\\{head}") } else { format!("\\{head}_{{{tail}}}") };
+    }
     let split = name.find(|c: char| c.is_ascii_digit()).unwrap_or(name.len());
     let (head, tail) = name.split_at(split);
     if !head.is_empty()
@@ -355,6 +363,100 @@ pub fn format_equations(eq: &ChainEquations, notation: Notation, numeric: bool) 
     out
 }
 
+/// `r^a (D)^b` for a denominator of that form, the parameters substituted with `numeric`.
+fn vehicle_denominator(eq: &VehicleEquations, form: (u32, u32), notation: Notation, numeric: bool) -> String {
+    let s = &eq.symbols;
+    let (a, b) = form;
+    let r = s.param("r").map_or(f64::NAN, |k| s.params[k].value);
+    let d = if numeric {
+        format_poly(&eq.distance.substitute(&s.values()), s, notation)
+    } else {
+        format_poly(&eq.distance, s, notation)
+    };
+    let pow = |x: String, e: u32| match (e, notation) {
+        (0, _) => String::new(),
+        (1, _) => x,
+        (_, Notation::Text) => format!("{x}^{e}"),
+        (_, Notation::Latex) => format!("{x}^{{{e}}}"),
+    };
+    let (open, close) = if notation == Notation::Latex { ("\\left(", "\\right)") } else { ("(", ")") };
+    let r_part = if numeric { (a > 0).then(|| significant(r.powi(a as i32), 6)) } else { Some(pow("r".into(), a)) };
+    let d_part = pow(format!("{open}{d}{close}"), b);
+    match r_part {
+        Some(rp) if !rp.is_empty() => format!("{rp} {d_part}"),
+        _ => d_part,
+    }
+}
+
+/// The vehicle's reduced M̄ and C̄ (eq 27) entry by entry as `(numerator) / (denominator)`. With
+/// `numeric`, the model's values replace the parameters (numerator terms below 1e-12 of the
+/// entry's largest coefficient dropped, as in [`format_equations`]).
+pub fn format_vehicle(eq: &VehicleEquations, notation: Notation, numeric: bool) -> String {
+    let s = &eq.symbols;
+    let values = s.values();
+    let poly = |e: &super::expr::Expr| {
+        if numeric {
+            let p = e.substitute(&values);
+            let biggest = p.terms().iter().fold(0.0f64, |a, (_, c)| a.max(c.abs()));
+            let kept = p.terms().iter().filter(|(_, c)| c.abs() > 1e-12 * biggest).cloned().collect();
+            format_poly(&Poly::from_terms(kept), s, notation)
+        } else {
+            format_poly(e, s, notation)
+        }
+    };
+    let den = |e: &super::expr::Expr, form: Option<(u32, u32)>| match form {
+        Some(f) => vehicle_denominator(eq, f, notation, numeric),
+        None => poly(e),
+    };
+    let blocks = [
+        ("M", "kg·m²", &eq.mass, den(&eq.mass_denominator, eq.mass_denominator_form)),
+        ("C", "kg·m²/s", &eq.coriolis, den(&eq.coriolis_denominator, eq.coriolis_denominator_form)),
+    ];
+    let mut out = String::new();
+    match notation {
+        Notation::Text => {
+            let _ = writeln!(
+                out,
+                "Reduced equations of motion of `{}` (seed 001, eq 27), eta = [phi_b, theta]:\n  \
+                 M_bar(theta) eta_ddot + C_bar(theta, eta_dot) eta_dot = J^T Gamma\n\n\
+                 D = {} (det A_d = {})",
+                eq.model,
+                format_poly(&eq.distance, s, notation),
+                format_poly(&eq.constraint_determinant, s, notation),
+            );
+            for (name, unit, m, d) in &blocks {
+                let _ = writeln!(out, "\n{name}_bar [{unit}]:");
+                for (i, row) in m.iter().enumerate() {
+                    for (j, e) in row.iter().enumerate() {
+                        let (a, b) = (&s.coordinates[i], &s.coordinates[j]);
+                        let _ = writeln!(out, "  {name}_bar[{a}][{b}] = ({}) / ({d})", poly(e));
+                    }
+                }
+            }
+            if !numeric {
+                let _ = writeln!(out, "\nParameters [SI]:");
+                for p in &s.params {
+                    let _ = writeln!(out, "  {} = {} ({})", p.name, p.value, kind_text(p.kind));
+                }
+            }
+        }
+        Notation::Latex => {
+            let _ = writeln!(out, "\\begin{{align*}}");
+            let mut lines = Vec::new();
+            for (name, _, m, d) in &blocks {
+                for (i, row) in m.iter().enumerate() {
+                    for (j, e) in row.iter().enumerate() {
+                        lines.push(format!("  \\bar{{{name}}}_{{{}{}}} &= \\frac{{{}}}{{{d}}}", i + 1, j + 1, poly(e)));
+                    }
+                }
+            }
+            let _ = writeln!(out, "{}", lines.join(" \\\\\n"));
+            let _ = writeln!(out, "\\end{{align*}}");
+        }
+    }
+    out
+}
+
 fn kind_word(k: JointKind) -> &'static str {
     match k {
         JointKind::Rotation => "rotation",
@@ -368,6 +470,7 @@ fn kind_text(k: ParamKind) -> &'static str {
         ParamKind::CentreOfMass => "centre of mass in the body frame, m",
         ParamKind::Placement => "joint placement in the previous frame, m",
         ParamKind::Inertia => "inertia about the centre of mass, kg·m²",
+        ParamKind::Length => "length, m",
         ParamKind::Gravity => "gravitational acceleration, m/s²",
         ParamKind::Constant => "constant of an axis or placement rotation, 1",
     }

@@ -83,6 +83,28 @@ impl Rational {
         self.den == 1
     }
 
+    /// The decimal number a finite f64 prints as (its shortest round-trip representation, as a
+    /// model file writes it: 0.28 → 7/25, not the binary fraction nearest to it); `None` if `x`
+    /// is not finite or that decimal does not fit.
+    pub fn from_decimal(x: f64) -> Option<Rational> {
+        if !x.is_finite() {
+            return None;
+        }
+        let text = format!("{:e}", x); // d.ddde±k, shortest round trip
+        let (mantissa, exp) = text.split_once('e')?;
+        let exp: i32 = exp.parse().ok()?;
+        let (int, frac) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+        let digits: i128 = format!("{int}{frac}").parse().ok()?;
+        let shift = exp - frac.len() as i32;
+        let ten = |k: u32| 10i128.checked_pow(k);
+        let r = if shift >= 0 {
+            Rational::new(digits.checked_mul(ten(shift as u32)?)?, 1)
+        } else {
+            Rational::new(digits, ten(shift.unsigned_abs())?)
+        };
+        (!r.is_overflow()).then_some(r)
+    }
+
     /// The nearest f64 (NaN for [`Rational::OVERFLOW`]).
     pub fn to_f64(self) -> f64 {
         if self.den == 0 { f64::NAN } else { self.num as f64 / self.den as f64 }
@@ -180,6 +202,16 @@ mod tests {
         assert_eq!(Rational::new(3, -6), Rational::new(-1, 2));
         assert_eq!(half + -half, Rational::ZERO);
         assert!(Rational::new(1, 3) < half);
+    }
+
+    #[test]
+    fn decimals_read_as_written() {
+        assert_eq!(Rational::from_decimal(0.28), Some(Rational::new(7, 25)));
+        assert_eq!(Rational::from_decimal(-4.5), Some(Rational::new(-9, 2)));
+        assert_eq!(Rational::from_decimal(1200.0), Some(Rational::int(1200)));
+        assert_eq!(Rational::from_decimal(0.0), Some(Rational::ZERO));
+        assert_eq!(Rational::from_decimal(f64::NAN), None);
+        assert_eq!(Rational::from_decimal(1e300), None);
     }
 
     #[test]

@@ -1,0 +1,157 @@
+//! The center-articulated vehicle's reduced M̄ and C̄ (seed 001, eq 27) in closed form: equal to
+//! the numeric Lagrange route at random states, and with the paper's wheel term exactly the
+//! appendix's simulate.m forms.
+
+use modyn::dynamics::symbolic::{Expr, Language, Rational, Var, VehicleEquations, derive_vehicle, emit};
+use modyn::dynamics::vehicle::eom;
+use modyn::model::file::builtin;
+use modyn::model::{Vehicle, WheelEnergy};
+use nalgebra::{SVector, Vector2};
+
+/// The closed forms and the numeric route (dual numbers, a 4 × 4 solve) each take ~100 rounded
+/// flops on O(1) numbers; 1/D stays below 1/(0.05 (L1 + L2)) at the states used, so 1e-12
+/// relative to the matrix's largest entry is a rounding-level bound, and a wrong term is O(1).
+const TOL: f64 = 1e-12;
+
+fn vehicles() -> Vec<Vehicle> {
+    let paper = builtin::articulated_inspection();
+    let mut unequal = paper.clone();
+    (unequal.base.joint_to_axle_m, unequal.trailer.joint_to_axle_m) = (0.31, 0.22);
+    (unequal.base.yaw_inertia_kg_m2, unequal.base.mass_kg, unequal.wheels.radius_m) = (0.02, 3.7, 0.06);
+    vec![
+        paper.clone(),
+        paper.with_wheel_energy(WheelEnergy::Appendix),
+        unequal.clone(),
+        unequal.with_wheel_energy(WheelEnergy::Appendix),
+    ]
+}
+
+/// splitmix64, uniform in [−1, 1).
+struct Rng(u64);
+
+impl Rng {
+    fn sym(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 * (2.0 / 9_007_199_254_740_992.0) - 1.0
+    }
+}
+
+fn matrix(eq: &VehicleEquations, num: &[Vec<Expr>], den: &Expr, eta: &[f64; 2], eta_dot: &[f64; 2]) -> [[f64; 2]; 2] {
+    let d = eq.eval(den, eta, eta_dot);
+    std::array::from_fn(|i| std::array::from_fn(|j| eq.eval(&num[i][j], eta, eta_dot) / d))
+}
+
+#[test]
+fn closed_forms_equal_the_numeric_route_at_random_states() {
+    for v in vehicles() {
+        let eq = derive_vehicle(&v).unwrap();
+        let mut rng = Rng(3);
+        let mut checked = 0;
+        while checked < 25 {
+            let theta = 3.1 * rng.sym();
+            let (psi, phi_b, eta_dot) = (3.0 * rng.sym(), 3.0 * rng.sym(), [2.0 * rng.sym(), 2.0 * rng.sym()]);
+            if v.singularity_distance_m(theta).abs() < 0.05 * (v.l1() + v.l2()) {
+                continue;
+            }
+            checked += 1;
+            let q = SVector::from([0.4 * rng.sym(), 0.4 * rng.sym(), psi, theta, phi_b, 0.0]);
+            let e = eom(&v, &q, &Vector2::from(eta_dot)).unwrap();
+            let eta = [phi_b, theta];
+            let m = matrix(&eq, &eq.mass, &eq.mass_denominator, &eta, &eta_dot);
+            let c = matrix(&eq, &eq.coriolis, &eq.coriolis_denominator, &eta, &eta_dot);
+            let m_scale = e.reduced_mass_matrix.abs().max();
+            let c_scale = e.reduced_coriolis_matrix.abs().max().max(m_scale * eta_dot[0].abs().max(eta_dot[1].abs()));
+            for i in 0..2 {
+                for j in 0..2 {
+                    let (mn, cn) = (e.reduced_mass_matrix[(i, j)], e.reduced_coriolis_matrix[(i, j)]);
+                    assert!((m[i][j] - mn).abs() <= TOL * m_scale, "{}: M̄[{i}][{j}] {} vs {mn}", v.name, m[i][j]);
+                    assert!((c[i][j] - cn).abs() <= TOL * c_scale, "{}: C̄[{i}][{j}] {} vs {cn}", v.name, c[i][j]);
+                }
+            }
+        }
+    }
+}
+
+fn p(eq: &VehicleEquations, name: &str) -> Expr {
+    Expr::var(Var::param(eq.symbols.param(name).unwrap()))
+}
+
+#[test]
+fn the_denominator_is_the_singularity_of_eq_23() {
+    // Δ = det A_d = −r (L2 + L1 cos θ), exactly, for general L1, L2
+    let eq = derive_vehicle(&vehicles()[2]).unwrap();
+    let d = p(&eq, "L2").add(&p(&eq, "L1").mul(&Expr::var(Var::cos(1))));
+    assert_eq!(eq.constraint_determinant, p(&eq, "r").mul(&d).neg());
+}
+
+#[test]
+fn papers_wheel_term_gives_the_simulate_m_closed_forms_exactly() {
+    // simulate.m (lines 103-106), L1 = L2 = 0.28, r = 0.05, m = 4.5, I = 0.012, m_w = 0.12:
+    //   M11 = (4917 c + 4932) / (9800 (c + 1)),  M12 = (4932 s + 4917 c s) / (3500 (c + 1)²),
+    //   M22 = −(4917 c² − 4932) / (625 (c + 1)²).
+    // The model's numbers substituted as the decimals the file writes, exactly; then
+    // N_ij / den = P / Q  ⇔  N_ij Q = P den, compared structurally in canonical form.
+    let v = builtin::articulated_inspection().with_wheel_energy(WheelEnergy::Appendix);
+    let eq = derive_vehicle(&v).unwrap();
+    let values: Vec<Option<Rational>> = eq.symbols.params.iter().map(|p| Rational::from_decimal(p.value)).collect();
+    assert!(values.iter().all(Option::is_some));
+    let exact = |e: &Expr| e.substitute_exact(&values);
+    let (s, c) = (Expr::var(Var::sin(1)), Expr::var(Var::cos(1)));
+    let int = Expr::int;
+    let c1 = c.add(&int(1));
+    let closed = [
+        [
+            (c.mul(&int(4917)).add(&int(4932)), int(9800).mul(&c1)),
+            (s.mul(&int(4932)).add(&c.mul(&s).mul(&int(4917))), int(3500).mul(&c1).mul(&c1)),
+        ],
+        [
+            (s.mul(&int(4932)).add(&c.mul(&s).mul(&int(4917))), int(3500).mul(&c1).mul(&c1)),
+            (c.mul(&c).mul(&int(4917)).sub(&int(4932)).neg(), int(625).mul(&c1).mul(&c1)),
+        ],
+    ];
+    let den = exact(&eq.mass_denominator);
+    for (i, row) in closed.iter().enumerate() {
+        for (j, (num, q)) in row.iter().enumerate() {
+            assert_eq!(exact(&eq.mass[i][j]).mul(q), num.mul(&den), "M̄[{i}][{j}]");
+        }
+    }
+}
+
+#[test]
+fn emitted_python_is_in_the_reduced_coordinates() {
+    let eq = derive_vehicle(&builtin::articulated_inspection()).unwrap();
+    let text = emit(&eq.code(), Language::Python, true).unwrap();
+    for f in ["def mass_matrix(q):", "def coriolis_matrix(q, qd):", "def gravity(q):"] {
+        assert!(text.contains(f), "{f}\n{text}");
+    }
+    assert!(text.contains("q[0] = phi_b [rad], q[1] = theta [rad]"), "{text}");
+    if std::process::Command::new("python3").arg("--version").output().is_err() {
+        eprintln!("note: python3 is not on PATH; not running the generated code");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("vehicle_eom.py"), &text).unwrap();
+    let v = builtin::articulated_inspection();
+    let (theta, eta_dot) = (0.7, [1.3, -0.6]);
+    let driver = format!(
+        "import vehicle_eom as e\nfor x in [v for r in e.mass_matrix([0.2, {theta:?}]) for v in r] + [v for r in \
+         e.coriolis_matrix([0.2, {theta:?}], [{:?}, {:?}]) for v in r] + e.gravity([0.2, {theta:?}]):\n    print(repr(float(x)))\n",
+        eta_dot[0], eta_dot[1]
+    );
+    let out = std::process::Command::new("python3").arg("-c").arg(&driver).current_dir(dir.path()).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let got: Vec<f64> = String::from_utf8(out.stdout).unwrap().split_whitespace().map(|x| x.parse().unwrap()).collect();
+    let e = eom(&v, &SVector::from([0.0, 0.0, 0.0, theta, 0.2, 0.0]), &Vector2::from(eta_dot)).unwrap();
+    let scale = e.reduced_mass_matrix.abs().max();
+    // C̄'s entries are M̄-sized times a rate: its scale is that of M̄ times max |η̇| = 1.3 /s
+    let c_scale = e.reduced_coriolis_matrix.abs().max().max(1.3 * scale);
+    for (k, (i, j)) in [(0, 0), (0, 1), (1, 0), (1, 1)].into_iter().enumerate() {
+        assert!((got[k] - e.reduced_mass_matrix[(i, j)]).abs() <= TOL * scale);
+        assert!((got[4 + k] - e.reduced_coriolis_matrix[(i, j)]).abs() <= TOL * c_scale);
+    }
+    assert_eq!(&got[8..], &[0.0, 0.0]);
+}
