@@ -86,6 +86,12 @@ fn the_denominator_is_the_singularity_of_eq_23() {
     let eq = derive_vehicle(&vehicles()[2]).unwrap();
     let d = p(&eq, "L2").add(&p(&eq, "L1").mul(&Expr::var(Var::cos(1))));
     assert_eq!(eq.constraint_determinant, p(&eq, "r").mul(&d).neg());
+    // M̄ = N / (r² D²) and, one D cancelled by exact division, C̄ = H / (r² D³) (the forms
+    // BodySpeeds uses), for general L1, L2
+    let r2 = p(&eq, "r").mul(&p(&eq, "r"));
+    assert_eq!(eq.mass_denominator, r2.mul(&d).mul(&d));
+    assert_eq!(eq.coriolis_denominator, r2.mul(&d).mul(&d).mul(&d));
+    assert_eq!((eq.mass_denominator_form, eq.coriolis_denominator_form), (Some((2, 2)), Some((2, 3))));
 }
 
 #[test]

@@ -437,6 +437,7 @@ impl ChainEquations {
     pub fn code(&self) -> super::emit::EomCode<'_> {
         super::emit::EomCode {
             model: &self.model,
+            equation: "M(q) qdd + C(q, qd) qd + g(q) = tau (tau in N or N*m)",
             symbols: &self.symbols,
             mass: super::emit::Entries::matrix(self.mass.clone()),
             coriolis: super::emit::Entries::matrix(self.coriolis.clone()),

@@ -63,6 +63,8 @@ impl Entries {
 pub struct EomCode<'a> {
     /// Model name (for the header comment and MATLAB's function name).
     pub model: &'a str,
+    /// The equations the functions belong to, for the header comment.
+    pub equation: &'static str,
     /// Parameters and coordinates.
     pub symbols: &'a Symbols,
     /// M(q).
@@ -320,7 +322,7 @@ impl Emitter<'_> {
                 code.model,
                 env!("CARGO_PKG_VERSION")
             ),
-            "M(q) qdd + C(q, qd) qd + g(q) = tau, SI units (kg, m, s, rad; tau in N or N*m).".to_string(),
+            format!("{}, SI units (kg, m, s, rad).", code.equation),
             format!("Coordinates: {}; qd in the same order.", coords.join(", ")),
             if self.numeric {
                 "The model's parameter values are substituted.".to_string()

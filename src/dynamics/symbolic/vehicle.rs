@@ -248,12 +248,31 @@ pub fn derive_vehicle(vehicle: &Vehicle) -> Result<VehicleEquations, SymbolicErr
         let den = reduced(&den)?;
         cancel_power(num, den, Var::param(r_index))
     };
-    let (mass_num, mass_den, mass_cancelled) = finish(&mass_bar, pow(&delta, 2))?;
-    let (cor_num, cor_den, cor_cancelled) = finish(&coriolis_bar, pow(&delta, 4))?;
     // D in the reduced coordinates, and whether Δ = −r D (so that Δ^k / r^c = r^(k−c) D^k, k even)
     let distance = l2.add(&l1.mul(&Expr::var(Var::cos(1))));
     let regular = reduced(&delta)? == r.mul(&distance).neg();
-    let form = |k: u32, cancelled: u32| (regular && cancelled <= k).then(|| (k - cancelled, k));
+    let l2_var = Var::param(t.0.iter().position(|p| p.name == "L2").unwrap_or(0));
+    // then the powers of D that divide every numerator (exact division: D is monic in L2)
+    let simplify = |num: &[Vec<Expr>], k: u32| -> Result<Reduced, SymbolicError> {
+        let (mut num, mut den, cancelled) = finish(num, pow(&delta, k as usize))?;
+        if !regular || cancelled > k {
+            return Ok((num, den, None));
+        }
+        let (a, mut b) = (k - cancelled, k);
+        while b > 0 {
+            let divided: Option<Vec<Vec<Expr>>> =
+                num.iter().map(|row| row.iter().map(|e| divide_monic(e, l2_var, &distance)).collect()).collect();
+            let Some(divided) = divided else { break };
+            num = divided;
+            b -= 1;
+        }
+        if b < k {
+            den = pow(&r, a as usize).mul(&pow(&distance, b as usize));
+        }
+        Ok((num, den, Some((a, b))))
+    };
+    let (mass_num, mass_den, mass_form) = simplify(&mass_bar, 2)?;
+    let (cor_num, cor_den, cor_form) = simplify(&coriolis_bar, 4)?;
     let params = t.0;
     Ok(VehicleEquations {
         model: vehicle.name.clone(),
@@ -268,9 +287,31 @@ pub fn derive_vehicle(vehicle: &Vehicle) -> Result<VehicleEquations, SymbolicErr
         coriolis_denominator: cor_den,
         constraint_determinant: reduced(&delta)?,
         distance,
-        mass_denominator_form: form(2, mass_cancelled),
-        coriolis_denominator_form: form(4, cor_cancelled),
+        mass_denominator_form: mass_form,
+        coriolis_denominator_form: cor_form,
     })
+}
+
+/// Numerators, their common denominator, and (a, b) when that is r^a D^b.
+type Reduced = (Vec<Vec<Expr>>, Expr, Option<(u32, u32)>);
+
+/// p / d for a `d` = x + (terms free of x), when d divides p exactly; `None` otherwise. The
+/// division algorithm in x: d is monic in x, so quotient and remainder are unique over the
+/// canonical coefficient ring, and the remainder is 0 exactly when d divides p.
+fn divide_monic(p: &Expr, x: Var, d: &Expr) -> Option<Expr> {
+    let (mut rem, mut q) = (p.clone(), Expr::zero());
+    let one_x = Monomial::var(x);
+    loop {
+        let Some(k) = rem.terms().iter().map(|(m, _)| m.exponent(x)).max() else { return Some(q) };
+        if k == 0 {
+            return None;
+        }
+        let lead = Expr::from_terms(
+            rem.terms().iter().filter(|(m, _)| m.exponent(x) == k).map(|(m, c)| (m.div(&one_x), *c)).collect(),
+        );
+        rem = rem.sub(&lead.mul(d));
+        q = q.add(&lead);
+    }
 }
 
 /// Cancels the highest power of `x` that divides every numerator and the denominator; also
@@ -297,6 +338,8 @@ impl VehicleEquations {
         use super::emit::Entries;
         super::emit::EomCode {
             model: &self.model,
+            equation: "Reduced equations (seed 001, eq 27), q = eta = [phi_b, theta]: \
+                       M_bar(q) qdd + C_bar(q, qd) qd = J^T Gamma (gravity is 0: the vehicle moves in a plane)",
             symbols: &self.symbols,
             mass: Entries { rows: self.mass.clone(), vector: false, denominator: Some(self.mass_denominator.clone()) },
             coriolis: Entries {
