@@ -3,6 +3,7 @@
 pub mod chain;
 pub mod inverse;
 pub mod paper000;
+pub mod paper000_eom;
 pub mod plot;
 pub mod sizing;
 pub mod table;

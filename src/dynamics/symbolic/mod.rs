@@ -23,6 +23,7 @@
 //! assert_eq!(format_poly(&eq.mass[0][0], &eq.symbols, Notation::Text), "m_q lc_q_y^2 + I_q_zz");
 //! ```
 
+pub mod compare;
 pub mod derive;
 pub mod emit;
 pub mod expr;
