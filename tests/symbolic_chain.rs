@@ -240,7 +240,14 @@ fn cli_prints_the_grouped_equations() {
     // M22 = 0.08 + 1.5 · 0.4² = 0.32 kg·m²
     assert!(String::from_utf8(out.stdout).unwrap().contains("+ 0.32 q2_ddot"));
     let out = run(&["eom", "models/pendulum.toml", "--symbolic", "--latex"]);
-    assert!(String::from_utf8(out.stdout).unwrap().starts_with("\\begin{align*}"));
+    let latex = String::from_utf8(out.stdout).unwrap();
+    assert!(latex.starts_with("\\begin{align*}"), "{latex}");
+    // the papers' order, terms = τ, and the accent on the letter, not on its subscript
+    assert!(latex.contains("\\right) \\ddot{q} \\\\\n"), "{latex}");
+    assert!(latex.contains(" = \\tau_{q}\n") && !latex.contains("&= \\tau"), "{latex}");
+    let out = run(&["eom", "models/planar-2link.toml", "--symbolic", "--latex"]);
+    let latex = String::from_utf8(out.stdout).unwrap();
+    assert!(latex.contains("\\dot{q}_{1}") && !latex.contains("\\dot{q_{1}}"), "{latex}");
     // the vehicle's reduced forms, as (numerator) / (denominator)
     let out = run(&["eom", "models/articulated-inspection.toml", "--symbolic"]);
     assert!(out.status.success());

@@ -117,6 +117,9 @@ const GREEK: [&str; 8] = ["alpha", "beta", "gamma", "theta", "phi", "psi", "eta"
 
 /// `q1` → `q_{1}` (letters then digits), `phi_b` → `\phi_{b}`, anything else upright.
 fn latex_coordinate(name: &str) -> String {
+    if name.len() == 1 && name.chars().all(|c| c.is_ascii_alphabetic()) {
+        return name.to_string();
+    }
     let (head, tail) = name.split_once('_').unwrap_or((name, ""));
     if GREEK.contains(&head) && tail.chars().all(|c| c.is_ascii_alphanumeric()) {
         return if tail.is_empty() { format!("\\{head}") } else { format!("\\{head}_{{{tail}}}") };
@@ -131,6 +134,15 @@ fn latex_coordinate(name: &str) -> String {
         format!("{head}_{{{tail}}}")
     } else {
         format!("\\mathrm{{{}}}", name.replace('_', "\\_"))
+    }
+}
+
+/// `\\dot{q}_{1}` for `q_{1}` (the accent on the letter, not on the subscript); the whole name
+/// under the accent when it is not a letter with a subscript.
+fn accent(which: &str, latex: &str) -> String {
+    match latex.split_once("_{") {
+        Some((head, tail)) if !head.contains('{') => format!("\\{which}{{{head}}}_{{{tail}"),
+        _ => format!("\\{which}{{{latex}}}"),
     }
 }
 
@@ -153,9 +165,9 @@ fn var_name(v: Var, symbols: &Symbols, notation: Notation) -> (String, bool) {
         (VarKind::Sin, Notation::Latex) => (coord(), true),
         (VarKind::Cos, Notation::Latex) => (coord(), true),
         (VarKind::Rate, Notation::Text) => (format!("{}_dot", coord()), false),
-        (VarKind::Rate, Notation::Latex) => (format!("\\dot{{{}}}", coord()), false),
+        (VarKind::Rate, Notation::Latex) => (accent("dot", &coord()), false),
         (VarKind::Acceleration, Notation::Text) => (format!("{}_ddot", coord()), false),
-        (VarKind::Acceleration, Notation::Latex) => (format!("\\ddot{{{}}}", coord()), false),
+        (VarKind::Acceleration, Notation::Latex) => (accent("ddot", &coord()), false),
     }
 }
 
@@ -338,7 +350,7 @@ pub fn format_equations(eq: &ChainEquations, notation: Notation, numeric: bool) 
                         continue;
                     }
                     if !first {
-                        line.push_str(" \\\\\n  &\\quad ");
+                        line.push_str(" \\\\\n  &\\quad");
                     }
                     for (k, (neg, body)) in terms.iter().enumerate() {
                         let sign = match (first && k == 0, neg) {
@@ -355,7 +367,8 @@ pub fn format_equations(eq: &ChainEquations, notation: Notation, numeric: bool) 
                     line.push('0');
                 }
                 let end = if i + 1 < all.len() { " \\\\[1ex]" } else { "" };
-                let _ = writeln!(out, "  {} &= {line}{end}", force_name(s, i, notation));
+                // the papers' order: the terms, then = τ_i (every line aligned at its start)
+                let _ = writeln!(out, "  &{line} = {}{end}", force_name(s, i, notation));
             }
             let _ = writeln!(out, "\\end{{align*}}");
         }
@@ -488,5 +501,9 @@ mod tests {
         assert_eq!(significant(1e-6, 6), "1e-6");
         assert_eq!(latex_coordinate("q12"), "q_{12}");
         assert_eq!(latex_coordinate("wrist_pitch"), "\\mathrm{wrist\\_pitch}");
+        assert_eq!(latex_coordinate("phi_b"), "\\phi_{b}");
+        assert_eq!(accent("ddot", "q_{1}"), "\\ddot{q}_{1}");
+        assert_eq!(accent("dot", "\\phi_{b}"), "\\dot{\\phi}_{b}");
+        assert_eq!(accent("dot", "\\mathrm{wrist\\_pitch}"), "\\dot{\\mathrm{wrist\\_pitch}}");
     }
 }
