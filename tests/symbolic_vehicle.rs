@@ -161,3 +161,70 @@ fn emitted_python_is_in_the_reduced_coordinates() {
     }
     assert_eq!(&got[8..], &[0.0, 0.0]);
 }
+
+/// Runs `cmd`, panicking with its stderr on failure; `None` if the program is not on PATH.
+fn output(cmd: &mut std::process::Command) -> Option<String> {
+    let out = cmd.output().ok()?;
+    assert!(out.status.success(), "{cmd:?}: {}", String::from_utf8_lossy(&out.stderr));
+    Some(String::from_utf8(out.stdout).unwrap())
+}
+
+#[test]
+fn emitted_rust_and_c_compile_and_equal_the_numeric_route() {
+    // an unequal vehicle with the paper's wheel term: every parameter matters
+    let v = vehicles().remove(3);
+    let eq = derive_vehicle(&v).unwrap();
+    let (theta, phi_b, eta_dot) = (-1.1, 0.4, [0.9, 1.7]);
+    let e = eom(&v, &SVector::from([0.0, 0.0, 0.3, theta, phi_b, 0.0]), &Vector2::from(eta_dot)).unwrap();
+    let m_scale = e.reduced_mass_matrix.abs().max();
+    // C̄ ~ M̄ times a rate, max |η̇| = 1.7 /s
+    let c_scale = e.reduced_coriolis_matrix.abs().max().max(1.7 * m_scale);
+    let check = |what: &str, printed: &str| {
+        let got: Vec<f64> = printed.split_whitespace().map(|x| x.parse().unwrap()).collect();
+        assert_eq!(got.len(), 10, "{what}: {printed}");
+        for (k, (i, j)) in [(0, 0), (0, 1), (1, 0), (1, 1)].into_iter().enumerate() {
+            assert!((got[k] - e.reduced_mass_matrix[(i, j)]).abs() <= TOL * m_scale, "{what}: M̄");
+            assert!((got[4 + k] - e.reduced_coriolis_matrix[(i, j)]).abs() <= TOL * c_scale, "{what}: C̄");
+        }
+        assert_eq!(&got[8..], &[0.0, 0.0], "{what}: g");
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let (q, qd) = (format!("[{phi_b:?}, {theta:?}]"), format!("[{:?}, {:?}]", eta_dot[0], eta_dot[1]));
+    let rust = format!(
+        "#[allow(dead_code)]\nmod eom {{\n{}}}\nfn main() {{\n    let p = eom::Params::default();\n    for x in \
+         eom::mass_matrix(&{q}, &p).as_flattened().iter().chain(eom::coriolis_matrix(&{q}, &{qd}, \
+         &p).as_flattened()).chain(&eom::gravity(&{q}, &p)) {{ println!(\"{{x:?}}\"); }}\n}}\n",
+        emit(&eq.code(), Language::Rust, false).unwrap()
+    );
+    std::fs::write(dir.path().join("v.rs"), rust).unwrap();
+    let exe = dir.path().join("v_rs");
+    match output(
+        std::process::Command::new("rustc").args(["--edition", "2021", "-o"]).arg(&exe).arg(dir.path().join("v.rs")),
+    ) {
+        Some(_) => check("rust", &output(&mut std::process::Command::new(&exe)).unwrap()),
+        None => eprintln!("note: rustc is not on PATH; skipping the generated Rust"),
+    }
+    let (qc, qdc) = (q.replace('[', "{").replace(']', "}"), qd.replace('[', "{").replace(']', "}"));
+    let c = format!(
+        "{}#include <stdio.h>\nint main(void) {{\n    const double q[2] = {qc}, qd[2] = {qdc};\n    double m[2][2], c[2][2], \
+         g[2];\n    mass_matrix(q, m); coriolis_matrix(q, qd, c); gravity(q, g);\n    for (int i = 0; i < 4; ++i) \
+         printf(\"%.17g\\n\", m[i / 2][i % 2]);\n    for (int i = 0; i < 4; ++i) printf(\"%.17g\\n\", c[i / 2][i % \
+         2]);\n    printf(\"%.17g\\n%.17g\\n\", g[0], g[1]);\n    return 0;\n}}\n",
+        emit(&eq.code(), Language::C, true).unwrap()
+    );
+    std::fs::write(dir.path().join("v.c"), c).unwrap();
+    let exe = dir.path().join("v_c");
+    let cc = std::process::Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Werror", "-o"])
+        .arg(&exe)
+        .arg(dir.path().join("v.c"))
+        .arg("-lm")
+        .output();
+    match cc {
+        Ok(out) => {
+            assert!(out.status.success(), "cc: {}", String::from_utf8_lossy(&out.stderr));
+            check("c (numeric params)", &output(&mut std::process::Command::new(&exe)).unwrap());
+        }
+        Err(_) => eprintln!("note: cc is not on PATH; skipping the generated C"),
+    }
+}
