@@ -266,7 +266,19 @@ impl Emitter<'_> {
             (Some(_), false) => format!("({}) * inv", self.poly(p)),
             _ => self.poly(p),
         };
-        let cells: Vec<Vec<String>> = numerators.iter().map(|row| row.iter().map(&entry).collect()).collect();
+        let mut cells: Vec<Vec<String>> = numerators.iter().map(|row| row.iter().map(&entry).collect()).collect();
+        // a symmetric pair (M, and C where it happens to be) is computed once, as a local
+        if !f.entries.vector {
+            for i in 0..cells.len() {
+                for j in i + 1..cells[i].len().min(cells.len()) {
+                    if cells[i][j] == cells[j][i] && !numerators[i][j].is_zero() {
+                        let name = format!("e{i}_{j}");
+                        out.push_str(&self.local(&name, &cells[i][j]));
+                        (cells[i][j], cells[j][i]) = (name.clone(), name);
+                    }
+                }
+            }
+        }
         let join_row = |row: &[String], sep: &str| row.join(sep);
         match self.lang {
             Language::Rust => {
