@@ -376,6 +376,24 @@ pub fn format_equations(eq: &ChainEquations, notation: Notation, numeric: bool) 
     out
 }
 
+/// A polynomial as Σ coefficient × (product of sines, cosines and rates), each coefficient
+/// written as [`format_grouped`] does; `0` for zero.
+fn by_kinematics<C: PrintCoefficient>(p: &Poly<C>, symbols: &Symbols, notation: Notation) -> String {
+    let mut out = String::new();
+    let groups = p.group_by(|k| matches!(k, VarKind::Sin | VarKind::Cos | VarKind::Rate));
+    for (k, (key, coef)) in groups.iter().enumerate() {
+        let (neg, body) = format_grouped(key, coef, symbols, notation);
+        let sign = match (k, neg) {
+            (0, false) => "",
+            (0, true) => "-",
+            (_, false) => " + ",
+            (_, true) => " - ",
+        };
+        let _ = write!(out, "{sign}{body}");
+    }
+    if out.is_empty() { "0".into() } else { out }
+}
+
 /// `r^a (D)^b` for a denominator of that form, the parameters substituted with `numeric`.
 fn vehicle_denominator(eq: &VehicleEquations, form: (u32, u32), notation: Notation, numeric: bool) -> String {
     let s = &eq.symbols;
@@ -407,14 +425,15 @@ fn vehicle_denominator(eq: &VehicleEquations, form: (u32, u32), notation: Notati
 pub fn format_vehicle(eq: &VehicleEquations, notation: Notation, numeric: bool) -> String {
     let s = &eq.symbols;
     let values = s.values();
+    // numerators grouped by their sines, cosines and rates, each coefficient factored
     let poly = |e: &super::expr::Expr| {
         if numeric {
             let p = e.substitute(&values);
             let biggest = p.terms().iter().fold(0.0f64, |a, (_, c)| a.max(c.abs()));
             let kept = p.terms().iter().filter(|(_, c)| c.abs() > 1e-12 * biggest).cloned().collect();
-            format_poly(&Poly::from_terms(kept), s, notation)
+            by_kinematics(&Poly::from_terms(kept), s, notation)
         } else {
-            format_poly(e, s, notation)
+            by_kinematics(e, s, notation)
         }
     };
     let den = |e: &super::expr::Expr, form: Option<(u32, u32)>| match form {
