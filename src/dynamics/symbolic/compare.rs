@@ -175,3 +175,41 @@ pub fn markdown_key(key: &Monomial, symbols: &Symbols) -> String {
     let text = format_monomial(key, symbols, Notation::Text);
     if text.is_empty() { "`1`".into() } else { format!("`{text}`") }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::symbolic::{Param, Rational};
+
+    fn symbols() -> Symbols {
+        let param = |name: &str, kind| Param { name: name.into(), latex: name.into(), kind, value: 1.0 };
+        Symbols {
+            params: vec![param("m", ParamKind::Mass), param("l", ParamKind::Length)],
+            coordinates: vec!["x".into(), "q".into()],
+            kinds: vec![JointKind::Translation, JointKind::Rotation],
+        }
+    }
+
+    #[test]
+    fn verdicts_and_units() {
+        let s = symbols();
+        let (m, l) = (Expr::var(Var::param(0)), Expr::var(Var::param(1)));
+        let (xdd, qd, sq) = (Expr::var(Var::qdd(0)), Expr::var(Var::qd(1)), Expr::var(Var::sin(1)));
+        // derived: m ẍ + m l q̇² sin q;  printed: m ẍ − m l q̇² sin q + m q̇
+        let derived = m.mul(&xdd).add(&m.mul(&l).mul(&qd).mul(&qd).mul(&sq));
+        let printed = m.mul(&xdd).sub(&m.mul(&l).mul(&qd).mul(&qd).mul(&sq)).add(&m.mul(&qd));
+        let rows = compare(&derived, &printed);
+        let verdicts: Vec<Verdict> = rows.iter().map(|r| r.verdict).collect();
+        assert_eq!(verdicts, [Verdict::Sign, Verdict::NotDerived, Verdict::Agrees]);
+        let force = Unit::new(1, 1, -2);
+        // m ẍ is a force, m l q̇² too, m q̇ is kg/s
+        assert_eq!(unit_note(&rows[2].printed, &rows[2].key, force, &s), None);
+        assert_eq!(unit_note(&rows[0].printed, &rows[0].key, force, &s), None);
+        assert_eq!(unit_note(&rows[1].printed, &rows[1].key, force, &s).as_deref(), Some("kg/s"));
+        assert_eq!(Unit::new(1, 2, -2).text(), "kg·m²/s²");
+        assert_eq!(Unit::default().text(), "1");
+        // a coefficient with terms of two units is reported with both
+        let mixed = m.add(&m.mul(&l).mul(&l).mul(&l)).scale(Rational::ONE);
+        assert_eq!(unit_note(&mixed, &Monomial::one(), Unit::new(1, 0, 0), &s).as_deref(), Some("kg + kg·m³"));
+    }
+}

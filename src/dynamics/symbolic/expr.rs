@@ -652,6 +652,22 @@ mod tests {
     }
 
     #[test]
+    fn composition_substitutes_all_at_once() {
+        // q̇0 → q̇0 + q̇1, q̇1 → 2 q̇0 in q̇0 q̇1: (q̇0 + q̇1) 2 q̇0, not substituted twice
+        let (a, b) = (v(Var::qd(0)), v(Var::qd(1)));
+        let e = a.mul(&b);
+        let composed = e.compose(|x| match (x.kind, x.index) {
+            (VarKind::Rate, 0) => Some(a.add(&b)),
+            (VarKind::Rate, 1) => Some(a.scale(Rational::int(2))),
+            _ => None,
+        });
+        assert_eq!(composed, a.add(&b).mul(&a).scale(Rational::int(2)));
+        // exact substitution keeps rationals: m sin q with m = 3/2
+        let m = v(Var::param(0)).mul(&v(Var::sin(0)));
+        assert_eq!(m.substitute_exact(&[Some(Rational::new(3, 2))]), v(Var::sin(0)).scale(Rational::new(3, 2)));
+    }
+
+    #[test]
     fn grouping_by_rates() {
         let (a, qd0, qd1) = (v(Var::param(0)), v(Var::qd(0)), v(Var::qd(1)));
         let e = a.mul(&qd0).mul(&qd1).add(&qd0.mul(&qd1).scale(Rational::int(3))).add(&a);

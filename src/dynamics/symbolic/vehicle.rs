@@ -351,3 +351,39 @@ impl VehicleEquations {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exact_division_by_a_linear_monic_divisor() {
+        let (a, b, c) = (Expr::var(Var::param(0)), Expr::var(Var::param(1)), Expr::var(Var::cos(0)));
+        let d = a.add(&b.mul(&c)); // a + b cos q, monic in a
+        let q = a.mul(&a).sub(&c).add(&b.mul(&Expr::var(Var::sin(0))));
+        assert_eq!(divide_monic(&q.mul(&d), Var::param(0), &d), Some(q.clone()));
+        // (a + b cos q)² / (a + b cos q), through cos² = 1 − sin²
+        assert_eq!(divide_monic(&d.mul(&d), Var::param(0), &d), Some(d.clone()));
+        // not divisible: a remainder free of a is left
+        assert_eq!(divide_monic(&q.mul(&d).add(&b), Var::param(0), &d), None);
+        assert_eq!(divide_monic(&Expr::zero(), Var::param(0), &d), Some(Expr::zero()));
+    }
+
+    #[test]
+    fn cramer_solves_a_small_system() {
+        // adj(A) A = det(A) I for a 3 × 3 matrix of symbols and sines
+        let x = |k| Expr::var(Var::param(k));
+        let a = vec![
+            vec![x(0), x(1), Expr::var(Var::sin(0))],
+            vec![Expr::var(Var::cos(0)), x(2), x(3)],
+            vec![x(4), Expr::int(2), x(5)],
+        ];
+        let product = mat_mul(&adjugate(&a), &a);
+        let d = det(&a);
+        for (i, row) in product.iter().enumerate() {
+            for (j, e) in row.iter().enumerate() {
+                assert_eq!(*e, if i == j { d.clone() } else { Expr::zero() });
+            }
+        }
+    }
+}
