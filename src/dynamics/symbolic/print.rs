@@ -9,6 +9,7 @@ use std::fmt::Write;
 use super::derive::{ChainEquations, ParamKind, Symbols};
 use super::expr::{Coefficient, Monomial, Poly, Var, VarKind};
 use super::rational::Rational;
+use super::vehicle::VehicleEquations;
 use crate::model::JointKind;
 
 /// Output notation.
@@ -111,8 +112,18 @@ fn significant(x: f64, digits: usize) -> String {
     if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
 }
 
-/// `q1` → `q_{1}` (letters then digits), anything else upright.
+/// Greek letters a coordinate may be named after (`theta`, `phi_b`).
+const GREEK: [&str; 8] = ["alpha", "beta", "gamma", "theta", "phi", "psi", "eta", "varphi"];
+
+/// `q1` → `q_{1}` (letters then digits), `phi_b` → `\phi_{b}`, anything else upright.
 fn latex_coordinate(name: &str) -> String {
+    if name.len() == 1 && name.chars().all(|c| c.is_ascii_alphabetic()) {
+        return name.to_string();
+    }
+    let (head, tail) = name.split_once('_').unwrap_or((name, ""));
+    if GREEK.contains(&head) && tail.chars().all(|c| c.is_ascii_alphanumeric()) {
+        return if tail.is_empty() { format!("\\{head}") } else { format!("\\{head}_{{{tail}}}") };
+    }
     let split = name.find(|c: char| c.is_ascii_digit()).unwrap_or(name.len());
     let (head, tail) = name.split_at(split);
     if !head.is_empty()
@@ -123,6 +134,15 @@ fn latex_coordinate(name: &str) -> String {
         format!("{head}_{{{tail}}}")
     } else {
         format!("\\mathrm{{{}}}", name.replace('_', "\\_"))
+    }
+}
+
+/// `\\dot{q}_{1}` for `q_{1}` (the accent on the letter, not on the subscript); the whole name
+/// under the accent when it is not a letter with a subscript.
+fn accent(which: &str, latex: &str) -> String {
+    match latex.split_once("_{") {
+        Some((head, tail)) if !head.contains('{') => format!("\\{which}{{{head}}}_{{{tail}"),
+        _ => format!("\\{which}{{{latex}}}"),
     }
 }
 
@@ -145,9 +165,9 @@ fn var_name(v: Var, symbols: &Symbols, notation: Notation) -> (String, bool) {
         (VarKind::Sin, Notation::Latex) => (coord(), true),
         (VarKind::Cos, Notation::Latex) => (coord(), true),
         (VarKind::Rate, Notation::Text) => (format!("{}_dot", coord()), false),
-        (VarKind::Rate, Notation::Latex) => (format!("\\dot{{{}}}", coord()), false),
+        (VarKind::Rate, Notation::Latex) => (accent("dot", &coord()), false),
         (VarKind::Acceleration, Notation::Text) => (format!("{}_ddot", coord()), false),
-        (VarKind::Acceleration, Notation::Latex) => (format!("\\ddot{{{}}}", coord()), false),
+        (VarKind::Acceleration, Notation::Latex) => (accent("ddot", &coord()), false),
     }
 }
 
@@ -330,7 +350,7 @@ pub fn format_equations(eq: &ChainEquations, notation: Notation, numeric: bool) 
                         continue;
                     }
                     if !first {
-                        line.push_str(" \\\\\n  &\\quad ");
+                        line.push_str(" \\\\\n  &\\quad");
                     }
                     for (k, (neg, body)) in terms.iter().enumerate() {
                         let sign = match (first && k == 0, neg) {
@@ -347,8 +367,122 @@ pub fn format_equations(eq: &ChainEquations, notation: Notation, numeric: bool) 
                     line.push('0');
                 }
                 let end = if i + 1 < all.len() { " \\\\[1ex]" } else { "" };
-                let _ = writeln!(out, "  {} &= {line}{end}", force_name(s, i, notation));
+                // the papers' order: the terms, then = τ_i (every line aligned at its start)
+                let _ = writeln!(out, "  &{line} = {}{end}", force_name(s, i, notation));
             }
+            let _ = writeln!(out, "\\end{{align*}}");
+        }
+    }
+    out
+}
+
+/// A polynomial as Σ coefficient × (product of sines, cosines and rates), each coefficient
+/// written as [`format_grouped`] does; `0` for zero.
+fn by_kinematics<C: PrintCoefficient>(p: &Poly<C>, symbols: &Symbols, notation: Notation) -> String {
+    let mut out = String::new();
+    let groups = p.group_by(|k| matches!(k, VarKind::Sin | VarKind::Cos | VarKind::Rate));
+    for (k, (key, coef)) in groups.iter().enumerate() {
+        let (neg, body) = format_grouped(key, coef, symbols, notation);
+        let sign = match (k, neg) {
+            (0, false) => "",
+            (0, true) => "-",
+            (_, false) => " + ",
+            (_, true) => " - ",
+        };
+        let _ = write!(out, "{sign}{body}");
+    }
+    if out.is_empty() { "0".into() } else { out }
+}
+
+/// `r^a (D)^b` for a denominator of that form, the parameters substituted with `numeric`.
+fn vehicle_denominator(eq: &VehicleEquations, form: (u32, u32), notation: Notation, numeric: bool) -> String {
+    let s = &eq.symbols;
+    let (a, b) = form;
+    let r = s.param("r").map_or(f64::NAN, |k| s.params[k].value);
+    let d = if numeric {
+        format_poly(&eq.distance.substitute(&s.values()), s, notation)
+    } else {
+        format_poly(&eq.distance, s, notation)
+    };
+    let pow = |x: String, e: u32| match (e, notation) {
+        (0, _) => String::new(),
+        (1, _) => x,
+        (_, Notation::Text) => format!("{x}^{e}"),
+        (_, Notation::Latex) => format!("{x}^{{{e}}}"),
+    };
+    let (open, close) = if notation == Notation::Latex { ("\\left(", "\\right)") } else { ("(", ")") };
+    let r_part = if numeric { (a > 0).then(|| significant(r.powi(a as i32), 6)) } else { Some(pow("r".into(), a)) };
+    let d_part = pow(format!("{open}{d}{close}"), b);
+    match r_part {
+        Some(rp) if !rp.is_empty() => format!("{rp} {d_part}"),
+        _ => d_part,
+    }
+}
+
+/// The vehicle's reduced M̄ and C̄ (eq 27) entry by entry as `(numerator) / (denominator)`. With
+/// `numeric`, the model's values replace the parameters (numerator terms below 1e-12 of the
+/// entry's largest coefficient dropped, as in [`format_equations`]).
+pub fn format_vehicle(eq: &VehicleEquations, notation: Notation, numeric: bool) -> String {
+    let s = &eq.symbols;
+    let values = s.values();
+    // numerators grouped by their sines, cosines and rates, each coefficient factored
+    let poly = |e: &super::expr::Expr| {
+        if numeric {
+            let p = e.substitute(&values);
+            let biggest = p.terms().iter().fold(0.0f64, |a, (_, c)| a.max(c.abs()));
+            let kept = p.terms().iter().filter(|(_, c)| c.abs() > 1e-12 * biggest).cloned().collect();
+            by_kinematics(&Poly::from_terms(kept), s, notation)
+        } else {
+            by_kinematics(e, s, notation)
+        }
+    };
+    let den = |e: &super::expr::Expr, form: Option<(u32, u32)>| match form {
+        Some(f) => vehicle_denominator(eq, f, notation, numeric),
+        None => poly(e),
+    };
+    let blocks = [
+        ("M", "kg·m²", &eq.mass, den(&eq.mass_denominator, eq.mass_denominator_form)),
+        ("C", "kg·m²/s", &eq.coriolis, den(&eq.coriolis_denominator, eq.coriolis_denominator_form)),
+    ];
+    let mut out = String::new();
+    match notation {
+        Notation::Text => {
+            let _ = writeln!(
+                out,
+                "Reduced equations of motion of `{}` (seed 001, eq 27), eta = [phi_b, theta]:\n  \
+                 M_bar(theta) eta_ddot + C_bar(theta, eta_dot) eta_dot = J^T Gamma\n\n\
+                 D = {} (det A_d = {})",
+                eq.model,
+                format_poly(&eq.distance, s, notation),
+                format_poly(&eq.constraint_determinant, s, notation),
+            );
+            for (name, unit, m, d) in &blocks {
+                let _ = writeln!(out, "\n{name}_bar [{unit}]:");
+                for (i, row) in m.iter().enumerate() {
+                    for (j, e) in row.iter().enumerate() {
+                        let (a, b) = (&s.coordinates[i], &s.coordinates[j]);
+                        let _ = writeln!(out, "  {name}_bar[{a}][{b}] = ({}) / ({d})", poly(e));
+                    }
+                }
+            }
+            if !numeric {
+                let _ = writeln!(out, "\nParameters [SI]:");
+                for p in &s.params {
+                    let _ = writeln!(out, "  {} = {} ({})", p.name, p.value, kind_text(p.kind));
+                }
+            }
+        }
+        Notation::Latex => {
+            let _ = writeln!(out, "\\begin{{align*}}");
+            let mut lines = Vec::new();
+            for (name, _, m, d) in &blocks {
+                for (i, row) in m.iter().enumerate() {
+                    for (j, e) in row.iter().enumerate() {
+                        lines.push(format!("  \\bar{{{name}}}_{{{}{}}} &= \\frac{{{}}}{{{d}}}", i + 1, j + 1, poly(e)));
+                    }
+                }
+            }
+            let _ = writeln!(out, "{}", lines.join(" \\\\\n"));
             let _ = writeln!(out, "\\end{{align*}}");
         }
     }
@@ -368,6 +502,7 @@ fn kind_text(k: ParamKind) -> &'static str {
         ParamKind::CentreOfMass => "centre of mass in the body frame, m",
         ParamKind::Placement => "joint placement in the previous frame, m",
         ParamKind::Inertia => "inertia about the centre of mass, kg·m²",
+        ParamKind::Length => "length, m",
         ParamKind::Gravity => "gravitational acceleration, m/s²",
         ParamKind::Constant => "constant of an axis or placement rotation, 1",
     }
@@ -385,5 +520,9 @@ mod tests {
         assert_eq!(significant(1e-6, 6), "1e-6");
         assert_eq!(latex_coordinate("q12"), "q_{12}");
         assert_eq!(latex_coordinate("wrist_pitch"), "\\mathrm{wrist\\_pitch}");
+        assert_eq!(latex_coordinate("phi_b"), "\\phi_{b}");
+        assert_eq!(accent("ddot", "q_{1}"), "\\ddot{q}_{1}");
+        assert_eq!(accent("dot", "\\phi_{b}"), "\\dot{\\phi}_{b}");
+        assert_eq!(accent("dot", "\\mathrm{wrist\\_pitch}"), "\\dot{\\mathrm{wrist\\_pitch}}");
     }
 }
