@@ -13,21 +13,8 @@ use modyn::dynamics::chain::{
     CoriolisWorkspace, Workspace, bias, coriolis_matrix, crba, forward, gravity, kinetic_energy, potential_energy, rnea,
 };
 use modyn::model::{Chain, JointKind, Model};
+use modyn::samples::SplitMix64;
 use modyn::sim::inverse::{TaskForces, inverse};
-
-/// The anchors' splitmix64 stream, uniform in [−1, 1).
-struct Rng(u64);
-
-impl Rng {
-    fn sym(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 * (2.0 / 9_007_199_254_740_992.0) - 1.0
-    }
-}
 
 struct Samples {
     q: Vec<Vec<f64>>,
@@ -37,7 +24,7 @@ struct Samples {
 }
 
 fn samples(chain: &Chain, count: usize) -> Samples {
-    let mut r = Rng(42);
+    let mut r = SplitMix64(42);
     let mut s = Samples { q: vec![], v: vec![], a: vec![], tau: vec![] };
     for _ in 0..count {
         let mut draw =

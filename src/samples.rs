@@ -1,4 +1,5 @@
-//! Model zoo shared by tests, benchmarks and examples: chains of any length, built in code.
+//! Model zoo shared by tests, benchmarks and examples: chains of any length, built in code, and
+//! the pseudo-random states they are evaluated at.
 
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
@@ -41,5 +42,22 @@ mod tests {
         for m in serial_chain(9).modules {
             assert_eq!(inertia_problem(&m.body.inertia_kg_m2), None);
         }
+    }
+}
+
+/// splitmix64 (Steele, Lea & Flood 2014), the stream the performance anchors
+/// (`../shared/bench/anchors`) draw their states from: deterministic, portable, no dependency.
+#[derive(Debug, Clone)]
+pub struct SplitMix64(pub u64);
+
+impl SplitMix64 {
+    /// The next number, uniform in [−1, 1) (53 random bits).
+    pub fn sym(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 * (2.0 / 9_007_199_254_740_992.0) - 1.0
     }
 }

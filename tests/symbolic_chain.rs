@@ -9,26 +9,13 @@ use modyn::dynamics::chain::{
 };
 use modyn::dynamics::symbolic::{ChainEquations, Expr, Rational, SymbolicError, Var, derive_chain};
 use modyn::model::{Chain, JointKind, Model, load};
+use modyn::samples::SplitMix64;
 
 /// The closed forms and the recursions each take a few hundred rounded flops on O(1) numbers, so
 /// they agree to ~1e-15 relative; 1e-12 relative to the largest entry of the quantity leaves
 /// three orders of magnitude for the longer chains' accumulated rounding while still catching
 /// any wrong term (a missing term is O(1) relative).
 const TOL: f64 = 1e-12;
-
-/// splitmix64, uniform in [−1, 1).
-struct Rng(u64);
-
-impl Rng {
-    fn sym(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 * (2.0 / 9_007_199_254_740_992.0) - 1.0
-    }
-}
 
 fn chain_models() -> Vec<Chain> {
     let mut paths: Vec<_> = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/models"))
@@ -79,7 +66,7 @@ fn symbolic_equals_numeric_for_every_chain_model() {
         let n = chain.dof();
         let mut ws = Workspace::new(chain);
         let mut cw = CoriolisWorkspace::new(chain);
-        let mut rng = Rng(7);
+        let mut rng = SplitMix64(7);
         // the weight of the whole chain times 1 m: the scale of V, which can cross 0
         let weight_m = chain.total_mass_kg() * chain.gravity_m_s2.norm();
         for _ in 0..10 {

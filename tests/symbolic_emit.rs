@@ -8,6 +8,7 @@ use std::process::Command;
 use modyn::dynamics::chain::{CoriolisWorkspace, Workspace, coriolis_matrix, crba, gravity};
 use modyn::dynamics::symbolic::{Language, derive_chain, emit};
 use modyn::model::{Chain, JointKind, Model, load};
+use modyn::samples::SplitMix64;
 
 /// The generated code evaluates the same closed forms as `Expr::eval` (the same terms, summed in
 /// the same order, in f64), and those agree with the recursions to ~1e-15 relative
@@ -39,23 +40,9 @@ fn chains() -> Vec<Chain> {
         .collect()
 }
 
-/// splitmix64, uniform in [−1, 1).
-struct Rng(u64);
-
-impl Rng {
-    fn sym(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 * (2.0 / 9_007_199_254_740_992.0) - 1.0
-    }
-}
-
 /// A few states of `c`: (q, q̇).
 fn states(c: &Chain) -> Vec<(Vec<f64>, Vec<f64>)> {
-    let mut rng = Rng(11);
+    let mut rng = SplitMix64(11);
     (0..4)
         .map(|_| {
             let q = c

@@ -6,6 +6,7 @@ use modyn::dynamics::symbolic::{Expr, Language, Rational, Var, VehicleEquations,
 use modyn::dynamics::vehicle::eom;
 use modyn::model::file::builtin;
 use modyn::model::{Vehicle, WheelEnergy};
+use modyn::samples::SplitMix64;
 use nalgebra::{SVector, Vector2};
 
 /// The closed forms and the numeric route (dual numbers, a 4 × 4 solve) each take ~100 rounded
@@ -26,20 +27,6 @@ fn vehicles() -> Vec<Vehicle> {
     ]
 }
 
-/// splitmix64, uniform in [−1, 1).
-struct Rng(u64);
-
-impl Rng {
-    fn sym(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 * (2.0 / 9_007_199_254_740_992.0) - 1.0
-    }
-}
-
 fn matrix(eq: &VehicleEquations, num: &[Vec<Expr>], den: &Expr, eta: &[f64; 2], eta_dot: &[f64; 2]) -> [[f64; 2]; 2] {
     let d = eq.eval(den, eta, eta_dot);
     std::array::from_fn(|i| std::array::from_fn(|j| eq.eval(&num[i][j], eta, eta_dot) / d))
@@ -49,7 +36,7 @@ fn matrix(eq: &VehicleEquations, num: &[Vec<Expr>], den: &Expr, eta: &[f64; 2], 
 fn closed_forms_equal_the_numeric_route_at_random_states() {
     for v in vehicles() {
         let eq = derive_vehicle(&v).unwrap();
-        let mut rng = Rng(3);
+        let mut rng = SplitMix64(3);
         let mut checked = 0;
         while checked < 25 {
             let theta = 3.1 * rng.sym();
