@@ -2,7 +2,7 @@
 //! C, Python or MATLAB — what seed 001's appendix does with `matlabFunction`, without the
 //! per-call symbolic overhead.
 //!
-//! One walk over the expressions ([`Emitter`]) writes every language; a [`Language`] only says
+//! One walk over the expressions (`Emitter`) writes every language; a [`Language`] only says
 //! how a variable, a sine, a local, a function header and a returned matrix are spelled. The sines
 //! and cosines a function needs are computed once at its top (`sin_q1 = sin(q[1])`), the rest is
 //! plain arithmetic: sums of coefficient × product, powers written out as products. An entry with
