@@ -150,9 +150,9 @@ fn size_prints_table_1s_keys_and_a_motor_as_json() {
 
 #[test]
 fn size_refuses_what_it_cannot_size() {
-    let out = modyn(&["size", "models/articulated-inspection.toml"]);
+    let out = modyn(&["size", "models/articulated-inspection.toml", "--task", "tasks/trttr-demining.toml"]);
     assert_eq!(out.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("modyn traction"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--task is for serial chains"));
     let out = modyn(&["size", "models/trttr-demining.toml", "--catalogue", "no-such-catalogue.toml"]);
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("no-such-catalogue.toml"));
@@ -160,4 +160,19 @@ fn size_refuses_what_it_cannot_size() {
     let out = modyn(&["size", "models/trttr-demining.toml", "--safety-factor", "0.5"]);
     assert_eq!(out.status.code(), Some(1), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(String::from_utf8_lossy(&out.stderr).contains("safety_factor"));
+}
+
+#[test]
+fn size_on_the_vehicle_picks_a_wheel_motor_for_the_vertical_pipe() {
+    let out = modyn(&["size", "models/articulated-inspection.toml", "--format", "json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    // the torque is the traction calculation's at 90°, the least press (computed here too)
+    let vehicle = builtin::articulated_inspection();
+    let inputs = modyn::report::traction::TractionInputs::from_vehicle(&vehicle).unwrap();
+    let torque = inputs.row(90.0).unwrap().min_press_wheel_torque_nm.unwrap();
+    assert!(rel(v["wheel_torque_nm"].as_f64().unwrap(), torque) < 1e-15);
+    let cat = catalogue::builtin();
+    let best = modyn::report::traction::wheel_motor_selection(torque, &cat, &Limits::default()).unwrap();
+    assert_eq!(v["selected_motor"].as_str(), Some(best.best().unwrap().motor.name.as_str()));
 }

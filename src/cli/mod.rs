@@ -96,10 +96,12 @@ pub enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
-    /// Size a serial chain's drives: Table 1's figures at the model's [operating_point] for a
-    /// ball-screw module, and every drive's duty cycle along a task, each with a motor choice.
+    /// Size the drives: for a serial chain, Table 1's figures at the model's [operating_point]
+    /// for a ball-screw module and every drive's duty cycle along a task; for the vehicle, the
+    /// wheel motor that holds it in a vertical pipe. Each with a motor choice from the catalogue.
     Size {
-        /// Model file (TOML, kind = "chain", with [modules.drive] tables).
+        /// Model file (TOML: a chain with [modules.drive] tables, or the vehicle with [wall_press]
+        /// and [traction]).
         model: PathBuf,
         /// Task file (TOML): size every drive along it.
         #[arg(long)]

@@ -4,10 +4,11 @@
 use std::path::Path;
 
 use super::{TextOrJson, UserError};
-use crate::model::Model;
-use crate::report::sizing::{chain_json, chain_text, size_chain};
+use crate::model::{Model, Vehicle};
+use crate::report::sizing::{chain_json, chain_text, choice_text, selection_json, size_chain};
+use crate::report::traction::{TractionInputs, wheel_motor_selection};
 use crate::sim::inverse::{DEFAULT_SAMPLE_DT_S, inverse};
-use crate::sizing::catalogue;
+use crate::sizing::catalogue::{self, Catalogue};
 use crate::sizing::selection::Limits;
 
 /// What `modyn size` was asked.
@@ -21,18 +22,7 @@ pub struct Options<'a> {
 }
 
 pub fn run(o: &Options) -> anyhow::Result<()> {
-    let chain = match super::load_model(o.model)? {
-        Model::Chain(c) => c,
-        Model::Vehicle(_) => {
-            return Err(UserError(format!(
-                "{}: `modyn size` sizes the drives of a serial chain; for the wheeled vehicle's wheel torque, \
-                 wall press and slip limits use `modyn traction {}`",
-                o.model.display(),
-                o.model.display()
-            ))
-            .into());
-        }
-    };
+    let model = super::load_model(o.model)?;
     let cat = match o.catalogue {
         Some(path) => catalogue::load(path)?,
         None => catalogue::builtin(),
@@ -45,6 +35,10 @@ pub fn run(o: &Options) -> anyhow::Result<()> {
         safety_factor: o.safety_factor.unwrap_or(defaults.safety_factor),
         max_inertia_ratio: o.max_inertia_ratio.unwrap_or(defaults.max_inertia_ratio),
     };
+    let chain = match model {
+        Model::Chain(c) => c,
+        Model::Vehicle(v) => return vehicle(o, &v, &cat, &limits),
+    };
     let run = match o.task {
         Some(path) => {
             let task = crate::sim::task::load(path, &chain)?;
@@ -56,6 +50,54 @@ pub fn run(o: &Options) -> anyhow::Result<()> {
     let text = match o.format {
         TextOrJson::Text => chain_text(&chain, &sizing),
         TextOrJson::Json => serde_json::to_string_pretty(&chain_json(&chain, &sizing))? + "\n",
+    };
+    super::emit(&text)
+}
+
+/// The wheel motor of the center-articulated vehicle: the torque per driven wheel that holds it in
+/// a vertical pipe at the least press (the model's `[wall_press]` and `[traction]`), against the
+/// catalogue.
+fn vehicle(o: &Options, v: &Vehicle, cat: &Catalogue, limits: &Limits) -> anyhow::Result<()> {
+    if o.task.is_some() {
+        return Err(UserError(format!(
+            "{}: --task is for serial chains (a motion task per module)",
+            o.model.display()
+        ))
+        .into());
+    }
+    let inputs = TractionInputs::from_vehicle(v).ok_or_else(|| {
+        UserError(format!(
+            "{}: sizing the wheel motors needs the model's [wall_press] and [traction] tables (docs/model-format.md)",
+            o.model.display()
+        ))
+    })?;
+    let row = inputs.row(90.0).map_err(|e| UserError(e.to_string()))?;
+    let torque = row.min_press_wheel_torque_nm.ok_or_else(|| {
+        UserError(format!("{}: no press holds this robot in a vertical pipe (friction too low)", o.model.display()))
+    })?;
+    let sel = wheel_motor_selection(torque, cat, limits).map_err(|e| UserError(e.to_string()))?;
+    let text = match o.format {
+        TextOrJson::Text => {
+            let mut t = format!(
+                "wheel motor of `{}`: {torque:.4} N·m per driven wheel holds it in a vertical pipe at the least press \
+                 ({:.2} N per leg); no speed requirement (none given)\n  torque safety factor {}\n",
+                v.name,
+                row.min_press_force_per_leg_n.unwrap_or(0.0),
+                limits.safety_factor
+            );
+            t += &choice_text(&sel);
+            t
+        }
+        TextOrJson::Json => {
+            let json = serde_json::json!({
+                "model": v.name,
+                "wheel_torque_nm": torque,
+                "press_force_per_leg_n": row.min_press_force_per_leg_n,
+                "selected_motor": sel.best().ok().map(|c| c.motor.name.clone()),
+                "selection": selection_json(&sel),
+            });
+            serde_json::to_string_pretty(&json)? + "\n"
+        }
     };
     super::emit(&text)
 }

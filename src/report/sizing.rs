@@ -56,8 +56,8 @@ fn candidate_json(c: &Candidate) -> Value {
     json!({ "motor": c.motor.name, "fit": c.fit(), "mass_kg": c.motor.mass_kg, "checks": c.checks })
 }
 
-/// The choice: the best motor, or none and the nearest with the limit it fails.
-fn selection_json(s: &Selection) -> Value {
+/// The choice as JSON: the best motor, or none and the nearest with the limit it fails.
+pub fn selection_json(s: &Selection) -> Value {
     let (selected, nearest) = match s.best() {
         Ok(best) => (json!(best.motor.name), Value::Null),
         Err(no) => (Value::Null, json!({ "motor": no.motor, "fails": no.check, "message": no.to_string() })),
@@ -103,7 +103,7 @@ pub fn chain_json(chain: &Chain, sizing: &ChainSizing) -> Value {
 }
 
 /// One line per check of the chosen (or nearest) motor.
-fn choice_text(s: &Selection) -> String {
+pub fn choice_text(s: &Selection) -> String {
     match s.best() {
         Ok(best) => {
             let mut t = format!("  selected motor: {} ({:?})\n", best.motor.name, best.fit());

@@ -9,7 +9,7 @@ use super::table::{csv_optional, fmt, markdown};
 use super::vehicle::ReportError;
 use crate::model::Vehicle;
 use crate::sizing::catalogue::Catalogue;
-use crate::sizing::selection::{Limits, Requirements, select};
+use crate::sizing::selection::{Limits, Requirements, Selection, SelectionError, select};
 use crate::sizing::traction::{
     InclineLimit, Limit, TractionConditions, TractionRobot, TractionRow, TractionTable, WallPress,
     paper_001_vertical_pipe, traction_row, traction_table,
@@ -337,10 +337,13 @@ pub fn section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportError> {
     Ok(md)
 }
 
-/// A wheel motor from the catalogue for `torque_nm` per wheel held (peak = RMS), with the
-/// default safety factor, and how the paper's own servo fares. No speed requirement: the paper
-/// gives no design speed.
-fn wheel_motor_sentence(torque_nm: f64, catalogue: &Catalogue) -> Result<String, ReportError> {
+/// Every catalogue motor against holding `torque_nm` per wheel (peak = RMS) with `limits`. No
+/// speed requirement: the paper gives no design speed.
+pub fn wheel_motor_selection<'c>(
+    torque_nm: f64,
+    catalogue: &'c Catalogue,
+    limits: &Limits,
+) -> Result<Selection<'c>, SelectionError> {
     let requirements = Requirements {
         peak_torque_nm: torque_nm,
         rms_torque_nm: torque_nm,
@@ -348,8 +351,14 @@ fn wheel_motor_sentence(torque_nm: f64, catalogue: &Catalogue) -> Result<String,
         mean_speed_rad_s: None,
         load_inertia_kg_m2: None,
     };
+    select(catalogue, &requirements, limits)
+}
+
+/// The report's sentence on the wheel motor for the vertical pipe, with the default limits, and
+/// how the paper's own servo fares.
+fn wheel_motor_sentence(torque_nm: f64, catalogue: &Catalogue) -> Result<String, ReportError> {
     let limits = Limits::default();
-    let sel = select(catalogue, &requirements, &limits).map_err(|e| ReportError::Task(e.to_string()))?;
+    let sel = wheel_motor_selection(torque_nm, catalogue, &limits).map_err(|e| ReportError::Task(e.to_string()))?;
     let best = match sel.best() {
         Ok(c) => format!("the lightest that passes every check is `{}` ({:?})", c.motor.name, c.fit()),
         Err(no) => no.to_string(),
