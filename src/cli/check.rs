@@ -20,6 +20,15 @@ pub fn run(model_path: &Path, scenario: Option<&Path>) -> anyhow::Result<()> {
                 c.total_mass_kg(),
                 c.gravity_m_s2.as_slice(),
             );
+            let drives: Vec<String> =
+                c.modules.iter().filter_map(|m| m.drive.map(|d| format!("{} ({})", m.name, d.name()))).collect();
+            if !drives.is_empty() || c.operating_point.is_some() {
+                report += &format!(
+                    "  for sizing: drives {}; operating point {}\n",
+                    if drives.is_empty() { "none".to_string() } else { drives.join(", ") },
+                    if c.operating_point.is_some() { "given" } else { "none" }
+                );
+            }
             if let Some(path) = scenario {
                 let sc = crate::sim::chain::load(path, c)?;
                 report += &format!(
@@ -44,6 +53,14 @@ pub fn run(model_path: &Path, scenario: Option<&Path>) -> anyhow::Result<()> {
         v.wheels.count_per_module,
         serde_json::to_value(v.wheel_energy)?.as_str().unwrap_or_default(),
     );
+    if v.wall_press.is_some() || v.traction.is_some() {
+        let given = |b: bool| if b { "given" } else { "none" };
+        report += &format!(
+            "  for traction and sizing: [wall_press] {}, [traction] {}\n",
+            given(v.wall_press.is_some()),
+            given(v.traction.is_some())
+        );
+    }
     if let Some(path) = scenario {
         let s = crate::sim::scenario::load(path, v)?;
         report += &format!(
