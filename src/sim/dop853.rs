@@ -8,8 +8,8 @@
 use nalgebra::SVector;
 
 use super::integrator::{
-    DenseOutput, Ending, Event, IntegrationError, Integrator, OdeSystem, Stats, StepControl, Tolerances, accept_step,
-    error_norm, initial_step,
+    DenseOutput, Ending, Event, IntegrationError, Integrator, Limits, OdeSystem, Stages, Stats, StepControl,
+    Tolerances, drive, error_norm,
 };
 use tableau::*;
 
@@ -235,6 +235,206 @@ fn all_finite<const N: usize>(v: &SVector<f64, N>) -> bool {
     v.iter().all(|x| x.is_finite())
 }
 
+/// DOP853's stage derivatives k2 … k12, from an attempt to its acceptance.
+struct Dop853Stages<const N: usize> {
+    k: [SVector<f64, N>; 11],
+}
+
+impl<const N: usize> Stages<N> for Dop853Stages<N> {
+    type Step = Dop853Step<N>;
+    const ORDER: u32 = 8;
+
+    fn attempt<S: OdeSystem<N>>(
+        &mut self,
+        system: &mut S,
+        t: f64,
+        y: &SVector<f64, N>,
+        k1: &SVector<f64, N>,
+        h: f64,
+        tol: Tolerances,
+        stats: &mut Stats,
+    ) -> Option<(SVector<f64, N>, f64)> {
+        let (y, k1) = (*y, *k1);
+        // the twelve stages
+        let k2 = system.rhs(t + C2 * h, &(y + k1 * (h * A2_1)));
+        let k3 = system.rhs(t + C3 * h, &(y + (k1 * A3_1 + k2 * A3_2) * h));
+        let k4 = system.rhs(t + C4 * h, &(y + (k1 * A4_1 + k3 * A4_3) * h));
+        let k5 = system.rhs(t + C5 * h, &(y + (k1 * A5_1 + k3 * A5_3 + k4 * A5_4) * h));
+        let k6 = system.rhs(t + C6 * h, &(y + (k1 * A6_1 + k4 * A6_4 + k5 * A6_5) * h));
+        let k7 = system.rhs(t + C7 * h, &(y + (k1 * A7_1 + k4 * A7_4 + k5 * A7_5 + k6 * A7_6) * h));
+        let k8 = system.rhs(t + C8 * h, &(y + (k1 * A8_1 + k4 * A8_4 + k5 * A8_5 + k6 * A8_6 + k7 * A8_7) * h));
+        let k9 =
+            system.rhs(t + C9 * h, &(y + (k1 * A9_1 + k4 * A9_4 + k5 * A9_5 + k6 * A9_6 + k7 * A9_7 + k8 * A9_8) * h));
+        let k10 = system.rhs(
+            t + C10 * h,
+            &(y + (k1 * A10_1 + k4 * A10_4 + k5 * A10_5 + k6 * A10_6 + k7 * A10_7 + k8 * A10_8 + k9 * A10_9) * h),
+        );
+        let k11 = system.rhs(
+            t + C11 * h,
+            &(y + (k1 * A11_1
+                + k4 * A11_4
+                + k5 * A11_5
+                + k6 * A11_6
+                + k7 * A11_7
+                + k8 * A11_8
+                + k9 * A11_9
+                + k10 * A11_10)
+                * h),
+        );
+        let k12 = system.rhs(
+            t + h,
+            &(y + (k1 * A12_1
+                + k4 * A12_4
+                + k5 * A12_5
+                + k6 * A12_6
+                + k7 * A12_7
+                + k8 * A12_8
+                + k9 * A12_9
+                + k10 * A12_10
+                + k11 * A12_11)
+                * h),
+        );
+        stats.rhs_evaluations += 11;
+        let slope = k1 * B1 + k6 * B6 + k7 * B7 + k8 * B8 + k9 * B9 + k10 * B10 + k11 * B11 + k12 * B12;
+        let y1 = y + slope * h;
+        // the two error estimates, without their factor h
+        let err5 = k1 * ER1 + k6 * ER6 + k7 * ER7 + k8 * ER8 + k9 * ER9 + k10 * ER10 + k11 * ER11 + k12 * ER12;
+        let err3 = slope - k1 * BHH1 - k9 * BHH2 - k12 * BHH3;
+        // err = h e5² / sqrt(e5² + 0.01 e3²) on root-mean-square norms: DOP853's
+        // ERR = |h| ERR5 sqrt(1 / (N (ERR5 + 0.01 ERR3))) on sums of squares
+        let (e5, e3) = (error_norm(&err5, &y, &y1, tol), error_norm(&err3, &y, &y1, tol));
+        let deno = e5 * e5 + 0.01 * e3 * e3;
+        self.k = [k2, k3, k4, k5, k6, k7, k8, k9, k10, k11, k12];
+        if !deno.is_finite() || !all_finite(&y1) {
+            return None;
+        }
+        let err = if deno > 0.0 { h * e5 * e5 / deno.sqrt() } else { 0.0 };
+        Some((y1, err))
+    }
+
+    fn accept<S: OdeSystem<N>>(
+        &mut self,
+        system: &mut S,
+        t: f64,
+        y: &SVector<f64, N>,
+        y1: &SVector<f64, N>,
+        k1: &SVector<f64, N>,
+        h: f64,
+        stats: &mut Stats,
+    ) -> Option<(Dop853Step<N>, SVector<f64, N>)> {
+        let (y, y1, k1) = (*y, *y1, *k1);
+        let [_, _, _, _, k6, k7, k8, k9, k10, k11, k12] = self.k;
+        // the first stage of the next step, then the three stages of the continuous
+        // extension
+        let k13 = system.rhs(t + h, &y1);
+        let k14 = system.rhs(
+            t + C14 * h,
+            &(y + (k1 * A14_1
+                + k7 * A14_7
+                + k8 * A14_8
+                + k9 * A14_9
+                + k10 * A14_10
+                + k11 * A14_11
+                + k12 * A14_12
+                + k13 * A14_13)
+                * h),
+        );
+        let k15 = system.rhs(
+            t + C15 * h,
+            &(y + (k1 * A15_1
+                + k6 * A15_6
+                + k7 * A15_7
+                + k8 * A15_8
+                + k11 * A15_11
+                + k12 * A15_12
+                + k13 * A15_13
+                + k14 * A15_14)
+                * h),
+        );
+        let k16 = system.rhs(
+            t + C16 * h,
+            &(y + (k1 * A16_1
+                + k6 * A16_6
+                + k7 * A16_7
+                + k8 * A16_8
+                + k9 * A16_9
+                + k13 * A16_13
+                + k14 * A16_14
+                + k15 * A16_15)
+                * h),
+        );
+        stats.rhs_evaluations += 4;
+        if ![k13, k14, k15, k16].iter().all(all_finite) {
+            return None;
+        }
+        let dy = y1 - y;
+        let bspl = k1 * h - dy;
+        let step = Dop853Step {
+            t0: t,
+            h,
+            rcont: [
+                y,
+                dy,
+                bspl,
+                dy - k13 * h - bspl,
+                (k1 * D4_1
+                    + k6 * D4_6
+                    + k7 * D4_7
+                    + k8 * D4_8
+                    + k9 * D4_9
+                    + k10 * D4_10
+                    + k11 * D4_11
+                    + k12 * D4_12
+                    + k13 * D4_13
+                    + k14 * D4_14
+                    + k15 * D4_15
+                    + k16 * D4_16)
+                    * h,
+                (k1 * D5_1
+                    + k6 * D5_6
+                    + k7 * D5_7
+                    + k8 * D5_8
+                    + k9 * D5_9
+                    + k10 * D5_10
+                    + k11 * D5_11
+                    + k12 * D5_12
+                    + k13 * D5_13
+                    + k14 * D5_14
+                    + k15 * D5_15
+                    + k16 * D5_16)
+                    * h,
+                (k1 * D6_1
+                    + k6 * D6_6
+                    + k7 * D6_7
+                    + k8 * D6_8
+                    + k9 * D6_9
+                    + k10 * D6_10
+                    + k11 * D6_11
+                    + k12 * D6_12
+                    + k13 * D6_13
+                    + k14 * D6_14
+                    + k15 * D6_15
+                    + k16 * D6_16)
+                    * h,
+                (k1 * D7_1
+                    + k6 * D7_6
+                    + k7 * D7_7
+                    + k8 * D7_8
+                    + k9 * D7_9
+                    + k10 * D7_10
+                    + k11 * D7_11
+                    + k12 * D7_12
+                    + k13 * D7_13
+                    + k14 * D7_14
+                    + k15 * D7_15
+                    + k16 * D7_16)
+                    * h,
+            ],
+        };
+        Some((step, k13))
+    }
+}
+
 impl<const N: usize> Integrator<N> for Dop853 {
     fn integrate<S, E, O>(
         &mut self,
@@ -243,218 +443,18 @@ impl<const N: usize> Integrator<N> for Dop853 {
         y0: SVector<f64, N>,
         t_end: f64,
         event: &E,
-        mut observer: O,
+        observer: O,
     ) -> Result<(Ending<N>, Stats), IntegrationError>
     where
         S: OdeSystem<N>,
         E: Event<N>,
         O: FnMut(&dyn DenseOutput<N>),
     {
-        let tol = self.tolerances;
-        let mut stats = Stats::default();
-        let h_max = self.max_step_s.unwrap_or(t_end - t0).min(t_end - t0);
-        let (mut t, mut y) = (t0, y0);
-        let mut k1 = system.rhs(t, &y);
-        stats.rhs_evaluations += 1;
-        if !all_finite(&k1) {
-            return Err(IntegrationError::NonFinite { t_s: t });
-        }
-        let mut g_prev = event.value(t, &y);
-        let mut h = initial_step(system, t, &y, &k1, h_max, tol, 8);
-        stats.rhs_evaluations += 1;
-        let mut control = StepControl::new(EXPO, 0.0, SAFETY, FAC_MIN, FAC_MAX);
-        loop {
-            if stats.accepted_steps + stats.rejected_steps >= self.max_steps {
-                return Err(IntegrationError::TooManySteps { t_s: t, steps: self.max_steps });
-            }
-            if h < 10.0 * f64::EPSILON * t.abs().max(1e-300) {
-                return Err(IntegrationError::StepSizeUnderflow { t_s: t, h_s: h });
-            }
-            let last = t + 1.01 * h >= t_end;
-            if last {
-                h = t_end - t;
-            }
-            // the twelve stages
-            let k2 = system.rhs(t + C2 * h, &(y + k1 * (h * A2_1)));
-            let k3 = system.rhs(t + C3 * h, &(y + (k1 * A3_1 + k2 * A3_2) * h));
-            let k4 = system.rhs(t + C4 * h, &(y + (k1 * A4_1 + k3 * A4_3) * h));
-            let k5 = system.rhs(t + C5 * h, &(y + (k1 * A5_1 + k3 * A5_3 + k4 * A5_4) * h));
-            let k6 = system.rhs(t + C6 * h, &(y + (k1 * A6_1 + k4 * A6_4 + k5 * A6_5) * h));
-            let k7 = system.rhs(t + C7 * h, &(y + (k1 * A7_1 + k4 * A7_4 + k5 * A7_5 + k6 * A7_6) * h));
-            let k8 = system.rhs(t + C8 * h, &(y + (k1 * A8_1 + k4 * A8_4 + k5 * A8_5 + k6 * A8_6 + k7 * A8_7) * h));
-            let k9 = system
-                .rhs(t + C9 * h, &(y + (k1 * A9_1 + k4 * A9_4 + k5 * A9_5 + k6 * A9_6 + k7 * A9_7 + k8 * A9_8) * h));
-            let k10 = system.rhs(
-                t + C10 * h,
-                &(y + (k1 * A10_1 + k4 * A10_4 + k5 * A10_5 + k6 * A10_6 + k7 * A10_7 + k8 * A10_8 + k9 * A10_9) * h),
-            );
-            let k11 = system.rhs(
-                t + C11 * h,
-                &(y + (k1 * A11_1
-                    + k4 * A11_4
-                    + k5 * A11_5
-                    + k6 * A11_6
-                    + k7 * A11_7
-                    + k8 * A11_8
-                    + k9 * A11_9
-                    + k10 * A11_10)
-                    * h),
-            );
-            let k12 = system.rhs(
-                t + h,
-                &(y + (k1 * A12_1
-                    + k4 * A12_4
-                    + k5 * A12_5
-                    + k6 * A12_6
-                    + k7 * A12_7
-                    + k8 * A12_8
-                    + k9 * A12_9
-                    + k10 * A12_10
-                    + k11 * A12_11)
-                    * h),
-            );
-            stats.rhs_evaluations += 11;
-            let slope = k1 * B1 + k6 * B6 + k7 * B7 + k8 * B8 + k9 * B9 + k10 * B10 + k11 * B11 + k12 * B12;
-            let y1 = y + slope * h;
-            // the two error estimates, without their factor h
-            let err5 = k1 * ER1 + k6 * ER6 + k7 * ER7 + k8 * ER8 + k9 * ER9 + k10 * ER10 + k11 * ER11 + k12 * ER12;
-            let err3 = slope - k1 * BHH1 - k9 * BHH2 - k12 * BHH3;
-            // err = h e5² / sqrt(e5² + 0.01 e3²) on root-mean-square norms: DOP853's
-            // ERR = |h| ERR5 sqrt(1 / (N (ERR5 + 0.01 ERR3))) on sums of squares
-            let (e5, e3) = (error_norm(&err5, &y, &y1, tol), error_norm(&err3, &y, &y1, tol));
-            let deno = e5 * e5 + 0.01 * e3 * e3;
-            if !deno.is_finite() || !all_finite(&y1) {
-                h = control.failed(t, h, &mut stats)?;
-                continue;
-            }
-            let err = if deno > 0.0 { h * e5 * e5 / deno.sqrt() } else { 0.0 };
-            if err <= 1.0 {
-                // the first stage of the next step, then the three stages of the continuous
-                // extension
-                let k13 = system.rhs(t + h, &y1);
-                let k14 = system.rhs(
-                    t + C14 * h,
-                    &(y + (k1 * A14_1
-                        + k7 * A14_7
-                        + k8 * A14_8
-                        + k9 * A14_9
-                        + k10 * A14_10
-                        + k11 * A14_11
-                        + k12 * A14_12
-                        + k13 * A14_13)
-                        * h),
-                );
-                let k15 = system.rhs(
-                    t + C15 * h,
-                    &(y + (k1 * A15_1
-                        + k6 * A15_6
-                        + k7 * A15_7
-                        + k8 * A15_8
-                        + k11 * A15_11
-                        + k12 * A15_12
-                        + k13 * A15_13
-                        + k14 * A15_14)
-                        * h),
-                );
-                let k16 = system.rhs(
-                    t + C16 * h,
-                    &(y + (k1 * A16_1
-                        + k6 * A16_6
-                        + k7 * A16_7
-                        + k8 * A16_8
-                        + k9 * A16_9
-                        + k13 * A16_13
-                        + k14 * A16_14
-                        + k15 * A16_15)
-                        * h),
-                );
-                stats.rhs_evaluations += 4;
-                if ![k13, k14, k15, k16].iter().all(all_finite) {
-                    h = control.failed(t, h, &mut stats)?;
-                    continue;
-                }
-                // accepted: h_new = h / (err^(1/8) / safety), within the factor limits
-                let h_new = control.accepted(err, h);
-                stats.accepted_steps += 1;
-                let dy = y1 - y;
-                let bspl = k1 * h - dy;
-                let step = Dop853Step {
-                    t0: t,
-                    h,
-                    rcont: [
-                        y,
-                        dy,
-                        bspl,
-                        dy - k13 * h - bspl,
-                        (k1 * D4_1
-                            + k6 * D4_6
-                            + k7 * D4_7
-                            + k8 * D4_8
-                            + k9 * D4_9
-                            + k10 * D4_10
-                            + k11 * D4_11
-                            + k12 * D4_12
-                            + k13 * D4_13
-                            + k14 * D4_14
-                            + k15 * D4_15
-                            + k16 * D4_16)
-                            * h,
-                        (k1 * D5_1
-                            + k6 * D5_6
-                            + k7 * D5_7
-                            + k8 * D5_8
-                            + k9 * D5_9
-                            + k10 * D5_10
-                            + k11 * D5_11
-                            + k12 * D5_12
-                            + k13 * D5_13
-                            + k14 * D5_14
-                            + k15 * D5_15
-                            + k16 * D5_16)
-                            * h,
-                        (k1 * D6_1
-                            + k6 * D6_6
-                            + k7 * D6_7
-                            + k8 * D6_8
-                            + k9 * D6_9
-                            + k10 * D6_10
-                            + k11 * D6_11
-                            + k12 * D6_12
-                            + k13 * D6_13
-                            + k14 * D6_14
-                            + k15 * D6_15
-                            + k16 * D6_16)
-                            * h,
-                        (k1 * D7_1
-                            + k6 * D7_6
-                            + k7 * D7_7
-                            + k8 * D7_8
-                            + k9 * D7_9
-                            + k10 * D7_10
-                            + k11 * D7_11
-                            + k12 * D7_12
-                            + k13 * D7_13
-                            + k14 * D7_14
-                            + k15 * D7_15
-                            + k16 * D7_16)
-                            * h,
-                    ],
-                };
-                if let Some(ending) = accept_step(&step, &y1, event, &mut g_prev, &mut observer) {
-                    return Ok((ending, stats));
-                }
-                t += h;
-                y = y1;
-                k1 = k13;
-                if last {
-                    return Ok((Ending::End { y }, stats));
-                }
-                h = h_new.min(h_max);
-            } else {
-                stats.rejected_steps += 1;
-                h = control.rejected(err, h);
-            }
-        }
+        let limits = Limits { tolerances: self.tolerances, max_step_s: self.max_step_s, max_steps: self.max_steps };
+        // h_new = h / (err^(1/8) / safety), within the factor limits
+        let control = StepControl::new(EXPO, 0.0, SAFETY, FAC_MIN, FAC_MAX);
+        let mut stages = Dop853Stages { k: [SVector::zeros(); 11] };
+        drive(&mut stages, control, limits, system, t0, y0, t_end, event, observer)
     }
 }
 

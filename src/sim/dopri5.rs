@@ -5,8 +5,8 @@
 use nalgebra::SVector;
 
 use super::integrator::{
-    DenseOutput, Ending, Event, IntegrationError, Integrator, OdeSystem, Stats, StepControl, Tolerances, accept_step,
-    error_norm, initial_step,
+    DenseOutput, Ending, Event, IntegrationError, Integrator, Limits, OdeSystem, Stages, Stats, StepControl,
+    Tolerances, drive, error_norm,
 };
 
 /// Dormand–Prince 5(4), FSAL, with dense output (see the module docs).
@@ -96,6 +96,66 @@ impl<const N: usize> DenseOutput<N> for Dopri5Step<N> {
     }
 }
 
+/// Dopri5's stage derivatives k2 … k7, from an attempt to its acceptance.
+struct Dopri5Stages<const N: usize> {
+    k: [SVector<f64, N>; 6],
+}
+
+impl<const N: usize> Stages<N> for Dopri5Stages<N> {
+    type Step = Dopri5Step<N>;
+    const ORDER: u32 = 5;
+
+    fn attempt<S: OdeSystem<N>>(
+        &mut self,
+        system: &mut S,
+        t: f64,
+        y: &SVector<f64, N>,
+        k1: &SVector<f64, N>,
+        h: f64,
+        tol: Tolerances,
+        stats: &mut Stats,
+    ) -> Option<(SVector<f64, N>, f64)> {
+        let (y, k1) = (*y, *k1);
+        // the seven stages
+        let k2 = system.rhs(t + C2 * h, &(y + k1 * (h * A21)));
+        let k3 = system.rhs(t + C3 * h, &(y + (k1 * A31 + k2 * A32) * h));
+        let k4 = system.rhs(t + C4 * h, &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h));
+        let k5 = system.rhs(t + C5 * h, &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h));
+        let k6 = system.rhs(t + h, &(y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h));
+        let y1 = y + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
+        let k7 = system.rhs(t + h, &y1);
+        stats.rhs_evaluations += 6;
+        let err_vec = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
+        let err = error_norm(&err_vec, &y, &y1, tol);
+        self.k = [k2, k3, k4, k5, k6, k7];
+        let finite = err.is_finite() && y1.iter().all(|x| x.is_finite()) && k7.iter().all(|x| x.is_finite());
+        finite.then_some((y1, err))
+    }
+
+    fn accept<S: OdeSystem<N>>(
+        &mut self,
+        _: &mut S,
+        t: f64,
+        y: &SVector<f64, N>,
+        y1: &SVector<f64, N>,
+        k1: &SVector<f64, N>,
+        h: f64,
+        _: &mut Stats,
+    ) -> Option<(Dopri5Step<N>, SVector<f64, N>)> {
+        let (y, y1, k1) = (*y, *y1, *k1);
+        let [_, k3, k4, k5, k6, k7] = self.k;
+        let rcont3 = k1 * h - (y1 - y);
+        let rcont = [
+            y,
+            y1 - y,
+            rcont3,
+            (y1 - y) - k7 * h - rcont3,
+            (k1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h,
+        ];
+        Some((Dopri5Step { t0: t, h, rcont }, k7))
+    }
+}
+
 impl<const N: usize> Integrator<N> for Dopri5 {
     fn integrate<S, E, O>(
         &mut self,
@@ -104,83 +164,17 @@ impl<const N: usize> Integrator<N> for Dopri5 {
         y0: SVector<f64, N>,
         t_end: f64,
         event: &E,
-        mut observer: O,
+        observer: O,
     ) -> Result<(Ending<N>, Stats), IntegrationError>
     where
         S: OdeSystem<N>,
         E: Event<N>,
         O: FnMut(&dyn DenseOutput<N>),
     {
-        let tol = self.tolerances;
-        let mut stats = Stats::default();
-        let h_max = self.max_step_s.unwrap_or(t_end - t0).min(t_end - t0);
-        let (mut t, mut y) = (t0, y0);
-        let mut k1 = system.rhs(t, &y);
-        stats.rhs_evaluations += 1;
-        if !k1.iter().all(|x| x.is_finite()) {
-            return Err(IntegrationError::NonFinite { t_s: t });
-        }
-        let mut g_prev = event.value(t, &y);
-        let mut h = initial_step(system, t, &y, &k1, h_max, tol, 5);
-        stats.rhs_evaluations += 1;
-        let mut control = StepControl::new(EXPO, BETA, SAFETY, FAC_MIN, FAC_MAX);
-        loop {
-            if stats.accepted_steps + stats.rejected_steps >= self.max_steps {
-                return Err(IntegrationError::TooManySteps { t_s: t, steps: self.max_steps });
-            }
-            if h < 10.0 * f64::EPSILON * t.abs().max(1e-300) {
-                return Err(IntegrationError::StepSizeUnderflow { t_s: t, h_s: h });
-            }
-            let last = t + 1.01 * h >= t_end;
-            if last {
-                h = t_end - t;
-            }
-            // the seven stages
-            let k2 = system.rhs(t + C2 * h, &(y + k1 * (h * A21)));
-            let k3 = system.rhs(t + C3 * h, &(y + (k1 * A31 + k2 * A32) * h));
-            let k4 = system.rhs(t + C4 * h, &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h));
-            let k5 = system.rhs(t + C5 * h, &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h));
-            let k6 = system.rhs(t + h, &(y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h));
-            let y1 = y + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
-            let k7 = system.rhs(t + h, &y1);
-            stats.rhs_evaluations += 6;
-            let err_vec = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
-            let err = error_norm(&err_vec, &y, &y1, tol);
-            if !err.is_finite() || !y1.iter().all(|x| x.is_finite()) || !k7.iter().all(|x| x.is_finite()) {
-                // treat like a failed error test with the smallest allowed step ratio
-                h = control.failed(t, h, &mut stats)?;
-                continue;
-            }
-            if err <= 1.0 {
-                let h_new = control.accepted(err, h);
-                stats.accepted_steps += 1;
-                let rcont3 = k1 * h - (y1 - y);
-                let step = Dopri5Step {
-                    t0: t,
-                    h,
-                    rcont: [
-                        y,
-                        y1 - y,
-                        rcont3,
-                        (y1 - y) - k7 * h - rcont3,
-                        (k1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h,
-                    ],
-                };
-                if let Some(ending) = accept_step(&step, &y1, event, &mut g_prev, &mut observer) {
-                    return Ok((ending, stats));
-                }
-                t += h;
-                y = y1;
-                k1 = k7;
-                if last {
-                    return Ok((Ending::End { y }, stats));
-                }
-                h = h_new.min(h_max);
-            } else {
-                stats.rejected_steps += 1;
-                h = control.rejected(err, h);
-            }
-        }
+        let limits = Limits { tolerances: self.tolerances, max_step_s: self.max_step_s, max_steps: self.max_steps };
+        let control = StepControl::new(EXPO, BETA, SAFETY, FAC_MIN, FAC_MAX);
+        let mut stages = Dopri5Stages { k: [SVector::zeros(); 6] };
+        drive(&mut stages, control, limits, system, t0, y0, t_end, event, observer)
     }
 }
 

@@ -305,6 +305,125 @@ where
     None
 }
 
+/// The stages of one explicit Runge–Kutta pair, as the adaptive driver [`drive`] shared by
+/// [`Dopri5`] and [`Dop853`] calls them. The method keeps its stage derivatives between
+/// [`attempt`](Stages::attempt) and [`accept`](Stages::accept).
+pub(crate) trait Stages<const N: usize> {
+    /// The continuous extension of an accepted step.
+    type Step: DenseOutput<N>;
+    /// Order, for the initial step size.
+    const ORDER: u32;
+
+    /// A step of size `h` from (t, y), with k1 = f(t, y): the new state and its scaled error
+    /// (accepted if ≤ 1), or `None` if a number came out NaN or infinite. Counts its evaluations.
+    #[allow(clippy::too_many_arguments)]
+    fn attempt<S: OdeSystem<N>>(
+        &mut self,
+        system: &mut S,
+        t: f64,
+        y: &SVector<f64, N>,
+        k1: &SVector<f64, N>,
+        h: f64,
+        tol: Tolerances,
+        stats: &mut Stats,
+    ) -> Option<(SVector<f64, N>, f64)>;
+
+    /// The attempted step is accepted: its continuous extension and f(t + h, y1) (the next step's
+    /// k1), or `None` if a number came out NaN or infinite. Counts its evaluations.
+    #[allow(clippy::too_many_arguments)]
+    fn accept<S: OdeSystem<N>>(
+        &mut self,
+        system: &mut S,
+        t: f64,
+        y: &SVector<f64, N>,
+        y1: &SVector<f64, N>,
+        k1: &SVector<f64, N>,
+        h: f64,
+        stats: &mut Stats,
+    ) -> Option<(Self::Step, SVector<f64, N>)>;
+}
+
+/// The limits of one integration: tolerances, largest step [s] (`None`: the whole span) and
+/// step budget.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Limits {
+    pub(crate) tolerances: Tolerances,
+    pub(crate) max_step_s: Option<f64>,
+    pub(crate) max_steps: u64,
+}
+
+/// The adaptive loop of Hairer's codes, for any [`Stages`]: initial step, the last step cut to
+/// end on `t_end`, rejection and retry under `control`, NaN and infinity treated as a failed
+/// step, dense output and the terminal event after every accepted step, FSAL.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn drive<M, S, E, O, const N: usize>(
+    method: &mut M,
+    mut control: StepControl,
+    limits: Limits,
+    system: &mut S,
+    t0: f64,
+    y0: SVector<f64, N>,
+    t_end: f64,
+    event: &E,
+    mut observer: O,
+) -> Result<(Ending<N>, Stats), IntegrationError>
+where
+    M: Stages<N>,
+    S: OdeSystem<N>,
+    E: Event<N>,
+    O: FnMut(&dyn DenseOutput<N>),
+{
+    let tol = limits.tolerances;
+    let mut stats = Stats::default();
+    let h_max = limits.max_step_s.unwrap_or(t_end - t0).min(t_end - t0);
+    let (mut t, mut y) = (t0, y0);
+    let mut k1 = system.rhs(t, &y);
+    stats.rhs_evaluations += 1;
+    if !k1.iter().all(|x| x.is_finite()) {
+        return Err(IntegrationError::NonFinite { t_s: t });
+    }
+    let mut g_prev = event.value(t, &y);
+    let mut h = initial_step(system, t, &y, &k1, h_max, tol, M::ORDER);
+    stats.rhs_evaluations += 1;
+    loop {
+        if stats.accepted_steps + stats.rejected_steps >= limits.max_steps {
+            return Err(IntegrationError::TooManySteps { t_s: t, steps: limits.max_steps });
+        }
+        if h < 10.0 * f64::EPSILON * t.abs().max(1e-300) {
+            return Err(IntegrationError::StepSizeUnderflow { t_s: t, h_s: h });
+        }
+        let last = t + 1.01 * h >= t_end;
+        if last {
+            h = t_end - t;
+        }
+        let Some((y1, err)) = method.attempt(system, t, &y, &k1, h, tol, &mut stats) else {
+            h = control.failed(t, h, &mut stats)?;
+            continue;
+        };
+        if err > 1.0 {
+            stats.rejected_steps += 1;
+            h = control.rejected(err, h);
+            continue;
+        }
+        let Some((step, k_next)) = method.accept(system, t, &y, &y1, &k1, h, &mut stats) else {
+            h = control.failed(t, h, &mut stats)?;
+            continue;
+        };
+        let h_new = control.accepted(err, h);
+        stats.accepted_steps += 1;
+        if let Some(ending) = accept_step(&step, &y1, event, &mut g_prev, &mut observer) {
+            return Ok((ending, stats));
+        }
+        t += h;
+        y = y1;
+        k1 = k_next;
+        if last {
+            return Ok((Ending::End { y }, stats));
+        }
+        h = h_new.min(h_max);
+    }
+}
+
 /// The integration methods a scenario can ask for.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
