@@ -56,3 +56,4 @@ pub mod sim;
 pub mod sizing;
 pub mod source;
 pub mod spatial;
+pub mod trig;

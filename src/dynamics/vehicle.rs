@@ -208,13 +208,10 @@ pub struct ReducedDynamics {
     pub yaw_rate_rad_s: f64,
 }
 
-/// (sin θ, cos θ) as dual numbers carrying d/dθ: (s + c ε, c − s ε). From `libm` (musl's
-/// algorithms, < 1 ulp): plain Rust that the compiler inlines into the simulator's right-hand
-/// side, where glibc's `sincos` is a call that also saves and restores the rounding mode — a
-/// fifth of a right-hand-side evaluation's instructions.
+/// (sin θ, cos θ) as dual numbers carrying d/dθ: (s + c ε, c − s ε), by [`crate::trig::sin_cos`].
 #[inline(always)]
 pub(crate) fn sin_cos_dual(theta: f64) -> (Dual64, Dual64) {
-    let (s, c) = libm::sincos(theta);
+    let (s, c) = crate::trig::sin_cos(theta);
     (Dual64::new(s, c), Dual64::new(c, -s))
 }
 
@@ -303,43 +300,44 @@ impl BodySpeeds {
     }
 
     /// η̈ and ψ̇_b under the generalized force Γ̄ [N·m]: the solution of M̄ η̈ + C̄ η̇ = Γ̄ that
-    /// [`BodySpeeds::dynamics`] describes, computed for the simulator with one division.
+    /// [`BodySpeeds::dynamics`] describes, in closed form for the simulator (one division, ~65
+    /// flops).
     ///
-    /// With D = L2 + L1 cos θ, every row is Q/D for a row Q of sin θ and cos θ (D P, D W_b, D W_t
-    /// below), so M̄ = A e₁e₁ᵀ + N / D² and C̄ η̇ = H / D³ with N = Σ w Q Qᵀ,
-    /// H = Σ w Q ((Q′ D − Q D′)·η̇) θ̇. Multiplying through by D³:
-    /// D K η̈ = D³ Γ̄ − H with K = A D² e₁e₁ᵀ + N, so η̈ = adj(K) (D³ Γ̄ − H) / (D det K), and
-    /// ψ̇_b = (Q_b·η̇) / D shares the same reciprocal.
+    /// With D = L2 + L1 cos θ every row is Q/D for a row Q of sin θ and cos θ, so
+    /// M̄ = A e₁e₁ᵀ + N / D² and C̄ η̇ = H / D³ with N = Σ w Q Qᵀ, H = Σ w Q (G·η̇) θ̇ and
+    /// G = Q′ D − Q D′. Multiplying through by D³: D K η̈ = D³ Γ̄ − H with K = A D² e₁e₁ᵀ + N, so
+    /// η̈ = adj(K) (D³ Γ̄ − H) / (D det K), and ψ̇_b = (Q_b·η̇) / D shares the reciprocal.
+    ///
+    /// The rows, with s = sin θ, c = cos θ, E = L1 + L2 c and λ = L1 L2 / r:
+    /// Q_t-spin = [E, λ s] (eqs 11, 19), Q_b-yaw = [−r s, −L2] (eq 10), Q_t-yaw = [−r s, L1 c]; with
+    /// s² + c² = 1 their G are G_t-spin = [(L1² − L2²) s, λ E] and, for both yaw rows,
+    /// G_yaw = [−r E, −L1 L2 s]. Hence, with g = θ̇ (G_yaw·η̇) and ρ = w_P θ̇ (G_t-spin·η̇):
+    /// K₁₁ = A D² + w_P E² + (w_b + w_t) r² s², K₁₂ = s (w_P λ E + r (w_b L2 − w_t L1 c)),
+    /// K₂₂ = w_P λ² s² + w_b L2² + w_t L1² c², H₁ = E ρ − r s (w_b + w_t) g,
+    /// H₂ = λ s ρ + (w_t L1 c − w_b L2) g. The test below checks them against the rows.
     #[inline(always)]
     pub fn accelerations(&self, theta_rad: f64, eta_dot: &Vector2<f64>, force: &Vector2<f64>) -> ([f64; 2], f64) {
-        let (s, c) = sin_cos_dual(theta_rad);
-        let d = c * self.l1 + self.l2; // D and D′ = −L1 sin θ
+        let (l1, l2, r) = (self.l1, self.l2, self.r);
+        let (wp, wb, wt) = (self.trailer_spin_weight, self.base_yaw_weight, self.trailer_yaw_weight);
+        let lambda = self.l1_l2_over_r;
+        let (s, c) = crate::trig::sin_cos(theta_rad);
         let (u, w) = (eta_dot[0], eta_dot[1]);
-        let q_spin = [c * self.l2 + self.l1, s * self.l1_l2_over_r]; // D P (eqs 11, 19)
-        let q_base = [-s * self.r, Dual64::from_re(-self.l2)]; // D W_b (eq 10)
-        let q_trailer = [q_base[0], c * self.l1]; // D W_t = D (W_b + [0, 1])
-        let (mut k11, mut k12, mut k22) = (self.base_spin_weight * d.re * d.re, 0.0, 0.0);
-        let (mut h1, mut h2) = (0.0, 0.0);
-        for (q, weight) in [
-            (&q_spin, self.trailer_spin_weight),
-            (&q_base, self.base_yaw_weight),
-            (&q_trailer, self.trailer_yaw_weight),
-        ] {
-            let (a, b) = (q[0].re, q[1].re);
-            // (Q′ D − Q D′) · η̇, times w θ̇
-            let rate = weight * w * ((q[0].eps * d.re - a * d.eps) * u + (q[1].eps * d.re - b * d.eps) * w);
-            k11 += weight * a * a;
-            k12 += weight * a * b;
-            k22 += weight * b * b;
-            h1 += a * rate;
-            h2 += b * rate;
-        }
-        let d3 = d.re * d.re * d.re;
+        let d = l2 + l1 * c;
+        let e = l1 + l2 * c;
+        let yaw_sum = wb + wt;
+        let k11 = self.base_spin_weight * d * d + wp * e * e + yaw_sum * (r * s) * (r * s);
+        let k12 = s * (wp * lambda * e + r * (wb * l2 - wt * l1 * c));
+        let k22 = wp * (lambda * s) * (lambda * s) + wb * l2 * l2 + wt * (l1 * c) * (l1 * c);
+        let rho = wp * w * ((l1 * l1 - l2 * l2) * s * u + lambda * e * w);
+        let g = -w * (r * e * u + l1 * l2 * s * w);
+        let h1 = e * rho - r * s * yaw_sum * g;
+        let h2 = lambda * s * rho + (wt * l1 * c - wb * l2) * g;
+        let d3 = d * d * d;
         let (r1, r2) = (d3 * force[0] - h1, d3 * force[1] - h2);
         let det = k11 * k22 - k12 * k12;
-        let inv = (d.re * det).recip();
+        let inv = (d * det).recip();
         let eta_ddot = [(k22 * r1 - k12 * r2) * inv, (k11 * r2 - k12 * r1) * inv];
-        let yaw_rate = (q_base[0].re * u + q_base[1].re * w) * det * inv;
+        let yaw_rate = -(r * s * u + l2 * w) * det * inv;
         (eta_ddot, yaw_rate)
     }
 

@@ -36,13 +36,13 @@ impl<'a> VehicleOde<'a> {
 }
 
 impl OdeSystem<STATE_LEN> for VehicleOde<'_> {
-    #[inline]
+    #[inline(always)]
     fn rhs(&mut self, t: f64, y: &SVector<f64, STATE_LEN>) -> SVector<f64, STATE_LEN> {
         let eta_dot = Vector2::new(y[2], y[3]);
         let force = Vector2::from(self.inputs.generalized_force(t, y[2], y[3]));
         let (eta_ddot, yaw_rate) = self.kernel.accelerations(y[1], &eta_dot, &force);
         let v = self.radius_m * y[2];
-        let (s, c) = libm::sincos(y[6]); // inlined (see dynamics::vehicle::sin_cos_dual)
+        let (s, c) = crate::trig::sin_cos(y[6]);
         SVector::from([y[2], y[3], eta_ddot[0], eta_ddot[1], v * c, v * s, yaw_rate, force.dot(&eta_dot)])
     }
 }
