@@ -241,7 +241,7 @@ struct Dop853Stages<const N: usize> {
 }
 
 impl<const N: usize> Stages<N> for Dop853Stages<N> {
-    type Step = Dop853Step<N>;
+    type Step<'a> = Dop853Step<N>;
     const ORDER: u32 = 8;
 
     fn attempt<S: OdeSystem<N>>(
@@ -312,13 +312,13 @@ impl<const N: usize> Stages<N> for Dop853Stages<N> {
         Some((y1, err))
     }
 
-    fn accept<S: OdeSystem<N>>(
-        &mut self,
+    fn accept<'a, S: OdeSystem<N>>(
+        &'a mut self,
         system: &mut S,
         t: f64,
-        y: &SVector<f64, N>,
-        y1: &SVector<f64, N>,
-        k1: &SVector<f64, N>,
+        y: &'a SVector<f64, N>,
+        y1: &'a SVector<f64, N>,
+        k1: &'a SVector<f64, N>,
         h: f64,
         stats: &mut Stats,
     ) -> Option<(Dop853Step<N>, SVector<f64, N>)> {

@@ -73,14 +73,20 @@ const EXPO: f64 = 0.2 - BETA * 0.75;
 const FAC_MIN: f64 = 0.2; // new h ≥ 0.2 h
 const FAC_MAX: f64 = 10.0; // new h ≤ 10 h
 
-/// One accepted Dopri5 step with its continuous extension.
-struct Dopri5Step<const N: usize> {
+/// One accepted Dopri5 step: its ends and stages, borrowed; the continuous extension is formed
+/// when a value is asked for (Hairer's CONTD5 coefficients), so that a run nobody samples pays
+/// nothing for it.
+struct Dopri5Step<'a, const N: usize> {
     t0: f64,
     h: f64,
-    rcont: [SVector<f64, N>; 5],
+    y0: &'a SVector<f64, N>,
+    y1: &'a SVector<f64, N>,
+    k1: &'a SVector<f64, N>,
+    /// k2 … k7.
+    k: &'a [SVector<f64, N>; 6],
 }
 
-impl<const N: usize> DenseOutput<N> for Dopri5Step<N> {
+impl<const N: usize> DenseOutput<N> for Dopri5Step<'_, N> {
     fn t0(&self) -> f64 {
         self.t0
     }
@@ -88,11 +94,16 @@ impl<const N: usize> DenseOutput<N> for Dopri5Step<N> {
         self.t0 + self.h
     }
     fn eval(&self, t: f64) -> SVector<f64, N> {
-        // y(t0 + s h) = r1 + s (r2 + (1 − s)(r3 + s (r4 + (1 − s) r5)))
-        let s = (t - self.t0) / self.h;
+        // y(t0 + s h) = y0 + s (Δ + (1 − s)(r3 + s (r4 + (1 − s) r5)))
+        let (y, k1, h) = (self.y0, self.k1, self.h);
+        let [_, k3, k4, k5, k6, k7] = self.k;
+        let delta = self.y1 - y;
+        let r3 = k1 * h - delta;
+        let r4 = delta - k7 * h - r3;
+        let r5 = (k1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h;
+        let s = (t - self.t0) / h;
         let s1 = 1.0 - s;
-        let [r1, r2, r3, r4, r5] = &self.rcont;
-        r1 + (r2 + (r3 + (r4 + r5 * s1) * s) * s1) * s
+        y + (delta + (r3 + (r4 + r5 * s1) * s) * s1) * s
     }
 }
 
@@ -102,7 +113,7 @@ struct Dopri5Stages<const N: usize> {
 }
 
 impl<const N: usize> Stages<N> for Dopri5Stages<N> {
-    type Step = Dopri5Step<N>;
+    type Step<'a> = Dopri5Step<'a, N>;
     const ORDER: u32 = 5;
 
     fn attempt<S: OdeSystem<N>>(
@@ -128,31 +139,23 @@ impl<const N: usize> Stages<N> for Dopri5Stages<N> {
         let err_vec = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
         let err = error_norm(&err_vec, &y, &y1, tol);
         self.k = [k2, k3, k4, k5, k6, k7];
-        let finite = err.is_finite() && y1.iter().all(|x| x.is_finite()) && k7.iter().all(|x| x.is_finite());
-        finite.then_some((y1, err))
+        // every stage enters err_vec with a non-zero weight, so a NaN or infinity in any of them
+        // makes err non-finite; y1 (an overflow) is checked by its sum
+        (err.is_finite() && y1.sum().is_finite()).then_some((y1, err))
     }
 
-    fn accept<S: OdeSystem<N>>(
-        &mut self,
+    fn accept<'a, S: OdeSystem<N>>(
+        &'a mut self,
         _: &mut S,
         t: f64,
-        y: &SVector<f64, N>,
-        y1: &SVector<f64, N>,
-        k1: &SVector<f64, N>,
+        y: &'a SVector<f64, N>,
+        y1: &'a SVector<f64, N>,
+        k1: &'a SVector<f64, N>,
         h: f64,
         _: &mut Stats,
-    ) -> Option<(Dopri5Step<N>, SVector<f64, N>)> {
-        let (y, y1, k1) = (*y, *y1, *k1);
-        let [_, k3, k4, k5, k6, k7] = self.k;
-        let rcont3 = k1 * h - (y1 - y);
-        let rcont = [
-            y,
-            y1 - y,
-            rcont3,
-            (y1 - y) - k7 * h - rcont3,
-            (k1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h,
-        ];
-        Some((Dopri5Step { t0: t, h, rcont }, k7))
+    ) -> Option<(Dopri5Step<'a, N>, SVector<f64, N>)> {
+        let k7 = self.k[5];
+        Some((Dopri5Step { t0: t, h, y0: y, y1, k1, k: &self.k }, k7))
     }
 }
 

@@ -219,8 +219,8 @@ pub(crate) struct StepControl {
     safety: f64,
     fac_min: f64,
     fac_max: f64,
-    /// err_old^β of the last accepted step.
-    fac_old_beta: f64,
+    /// β ln(err_old) of the last accepted step (err_old at least 1e-4).
+    beta_ln_err_old: f64,
     last_rejected: bool,
 }
 
@@ -228,16 +228,17 @@ impl StepControl {
     /// A controller with exponent `expo` (1 / order − 0.75 β for Hairer's codes), stabilisation
     /// `beta`, `safety` factor and step ratio limits.
     pub(crate) fn new(expo: f64, beta: f64, safety: f64, fac_min: f64, fac_max: f64) -> StepControl {
-        StepControl { expo, beta, safety, fac_min, fac_max, fac_old_beta: 1e-4f64.powf(beta), last_rejected: false }
+        StepControl { expo, beta, safety, fac_min, fac_max, beta_ln_err_old: beta * 1e-4f64.ln(), last_rejected: false }
     }
 
     /// The next step size after accepting step `h` with scaled error `err` ≤ 1.
     pub(crate) fn accepted(&mut self, err: f64, h: f64) -> f64 {
-        // err^expo and err^β from one logarithm (two `powf`s cost as much as the rest of a step)
+        // err^expo / err_old^β as one exponential of logarithms (each `powf` or `exp` costs about
+        // as much as a right-hand side)
         let ln_err = err.ln();
-        let fac = ((self.expo * ln_err).exp() / self.fac_old_beta / self.safety)
+        let fac = ((self.expo * ln_err - self.beta_ln_err_old).exp() / self.safety)
             .clamp(1.0 / self.fac_max, 1.0 / self.fac_min);
-        self.fac_old_beta = (self.beta * ln_err.max(1e-4f64.ln())).exp();
+        self.beta_ln_err_old = self.beta * ln_err.max(1e-4f64.ln());
         let h_new = if self.last_rejected { (h / fac).min(h) } else { h / fac };
         self.last_rejected = false;
         h_new
@@ -309,8 +310,11 @@ where
 /// [`Dopri5`] and [`Dop853`] calls them. The method keeps its stage derivatives between
 /// [`attempt`](Stages::attempt) and [`accept`](Stages::accept).
 pub(crate) trait Stages<const N: usize> {
-    /// The continuous extension of an accepted step.
-    type Step: DenseOutput<N>;
+    /// The continuous extension of an accepted step; it may borrow the method's stages and the
+    /// step's ends, and build its interpolant only when asked for a value.
+    type Step<'a>: DenseOutput<N>
+    where
+        Self: 'a;
     /// Order, for the initial step size.
     const ORDER: u32;
 
@@ -331,16 +335,16 @@ pub(crate) trait Stages<const N: usize> {
     /// The attempted step is accepted: its continuous extension and f(t + h, y1) (the next step's
     /// k1), or `None` if a number came out NaN or infinite. Counts its evaluations.
     #[allow(clippy::too_many_arguments)]
-    fn accept<S: OdeSystem<N>>(
-        &mut self,
+    fn accept<'a, S: OdeSystem<N>>(
+        &'a mut self,
         system: &mut S,
         t: f64,
-        y: &SVector<f64, N>,
-        y1: &SVector<f64, N>,
-        k1: &SVector<f64, N>,
+        y: &'a SVector<f64, N>,
+        y1: &'a SVector<f64, N>,
+        k1: &'a SVector<f64, N>,
         h: f64,
         stats: &mut Stats,
-    ) -> Option<(Self::Step, SVector<f64, N>)>;
+    ) -> Option<(Self::Step<'a>, SVector<f64, N>)>;
 }
 
 /// The limits of one integration: tolerances, largest step [s] (`None`: the whole span) and
@@ -405,15 +409,18 @@ where
             h = control.rejected(err, h);
             continue;
         }
-        let Some((step, k_next)) = method.accept(system, t, &y, &y1, &k1, h, &mut stats) else {
-            h = control.failed(t, h, &mut stats)?;
-            continue;
+        let k_next = {
+            let Some((step, k_next)) = method.accept(system, t, &y, &y1, &k1, h, &mut stats) else {
+                h = control.failed(t, h, &mut stats)?;
+                continue;
+            };
+            stats.accepted_steps += 1;
+            if let Some(ending) = accept_step(&step, &y1, event, &mut g_prev, &mut observer) {
+                return Ok((ending, stats));
+            }
+            k_next
         };
         let h_new = control.accepted(err, h);
-        stats.accepted_steps += 1;
-        if let Some(ending) = accept_step(&step, &y1, event, &mut g_prev, &mut observer) {
-            return Ok((ending, stats));
-        }
         t += h;
         y = y1;
         k1 = k_next;
