@@ -1,21 +1,25 @@
-//! Line plots as SVG, for the time series and trajectories of a simulation.
+//! Line plots as SVG and PNG, for the time series and trajectories of a simulation.
 //!
 //! A [`Figure`] is a stack of [`Panel`]s (like MATLAB's `subplot(n,1,k)`), each with a title,
 //! axis labels (put the unit in the label, e.g. `"time [s]"`), a grid and, when it holds more
 //! than one [`Series`], a legend to the right of the axes, where it never hides data.
 //!
-//! Only the SVG backend of plotters is used and no font library is needed: text is laid out with
-//! a conservative estimate of glyph widths and left to the SVG viewer to render.
+//! Only the SVG backend of plotters is used and no font library is needed to draw: text is laid
+//! out with a conservative estimate of glyph widths and left to the SVG viewer to render. The PNG
+//! of a figure is that SVG rasterised ([`svg_to_png`]), so both show the same drawing.
 //!
 //! Long series are decimated before drawing: per pixel column the first, lowest, highest and
 //! last point of each run are kept, which preserves the drawn shape (including spikes) while
 //! keeping the SVG small.
 
-use std::path::Path;
+mod png;
+
+use std::path::{Path, PathBuf};
 
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
+pub use png::{png_font_warning, svg_to_png};
 
 /// One line on a panel.
 #[derive(Debug, Clone, Copy)]
@@ -44,7 +48,7 @@ pub struct Panel<'a> {
     pub equal_axes: bool,
 }
 
-/// A figure: panels stacked vertically (like MATLAB `subplot(n,1,k)`), one SVG file.
+/// A figure: panels stacked vertically (like MATLAB `subplot(n,1,k)`), one SVG (and PNG) file.
 #[derive(Debug, Clone)]
 pub struct Figure<'a> {
     /// The panels, top to bottom (at least one).
@@ -167,7 +171,10 @@ pub enum PlotError {
     /// plotters reported an error while drawing.
     #[error("drawing the figure failed: {0}")]
     Drawing(String),
-    /// The SVG file could not be written.
+    /// The SVG could not be rasterised as PNG.
+    #[error("making the PNG of the plot failed: {0}")]
+    Rasterize(String),
+    /// The SVG or PNG file could not be written.
     #[error("writing the plot: {0}")]
     Output(#[from] crate::io::OutputError),
 }
@@ -185,8 +192,31 @@ pub fn write_svg(path: &Path, figure: &Figure) -> Result<(), PlotError> {
     Ok(())
 }
 
+/// Renders `figure` and returns it as PNG file bytes: the SVG of [`render_svg`] rasterised at
+/// one pixel per SVG pixel on white (see [`svg_to_png`]).
+pub fn render_png(figure: &Figure) -> Result<Vec<u8>, PlotError> {
+    svg_to_png(&render_svg(figure)?)
+}
+
+/// The PNG that [`write_svg_and_png`] writes beside the SVG `svg_path`: the same path with the
+/// extension `png`.
+pub fn png_path(svg_path: &Path) -> PathBuf {
+    svg_path.with_extension("png")
+}
+
+/// Renders `figure` once and writes it as SVG to `svg_path` and as PNG to [`png_path`]`(svg_path)`,
+/// each atomically; returns the two paths, SVG first.
+pub fn write_svg_and_png(svg_path: &Path, figure: &Figure) -> Result<[PathBuf; 2], PlotError> {
+    let svg = render_svg(figure)?;
+    let png = svg_to_png(&svg)?;
+    let png_path = png_path(svg_path);
+    crate::io::write_atomic(svg_path, svg.as_bytes())?;
+    crate::io::write_atomic(&png_path, &png)?;
+    Ok([svg_path.to_path_buf(), png_path])
+}
+
 /// Writes each `(name, figure)` as `{stem}-{name}.svg` in `dir`; returns the paths written.
-pub fn write_figures(dir: &Path, stem: &str, figures: &[(&str, Figure)]) -> Result<Vec<std::path::PathBuf>, PlotError> {
+pub fn write_figures(dir: &Path, stem: &str, figures: &[(&str, Figure)]) -> Result<Vec<PathBuf>, PlotError> {
     let mut written = Vec::new();
     for (name, figure) in figures {
         let path = dir.join(format!("{stem}-{name}.svg"));
@@ -947,6 +977,77 @@ mod tests {
         write_svg(&path, &fig).unwrap();
         let text = std::fs::read_to_string(&path).unwrap();
         assert!(text.contains("Written"));
+    }
+
+    /// Decodes a PNG into tiny-skia's RGBA pixels (opaque here, so not premultiplied in effect).
+    fn decode_png(png: &[u8]) -> resvg::tiny_skia::Pixmap {
+        assert!(png.starts_with(b"\x89PNG\r\n\x1a\n"), "not a PNG");
+        resvg::tiny_skia::Pixmap::decode_png(png).expect("a valid PNG")
+    }
+
+    fn is_dark(p: resvg::tiny_skia::PremultipliedColorU8) -> bool {
+        p.red() < 100 && p.green() < 100 && p.blue() < 100
+    }
+
+    /// Whether pixel `p` is within 40 of `c` in each channel.
+    fn is_near(p: resvg::tiny_skia::PremultipliedColorU8, c: RGBColor) -> bool {
+        [(p.red(), c.0), (p.green(), c.1), (p.blue(), c.2)].iter().all(|&(a, b)| a.abs_diff(b) <= 40)
+    }
+
+    fn two_waves<'a>(title: &'a str, t: &'a [f64], s: &'a [f64], c: &'a [f64]) -> Figure<'a> {
+        one_panel(title, vec![Series { label: "sine", x: t, y: s }, Series { label: "cosine", x: t, y: c }], false)
+    }
+
+    #[test]
+    fn png_has_the_svg_size_axes_and_series() {
+        let t = linspace(0.0, 10.0, 200);
+        let s: Vec<f64> = t.iter().map(|t| t.sin()).collect();
+        let c: Vec<f64> = t.iter().map(|t| t.cos()).collect();
+        let fig = two_waves("Waves", &t, &s, &c);
+        let svg = render_svg(&fig).unwrap();
+        assert!(svg.contains(r#"width="800" height="400""#));
+        let image = decode_png(&render_png(&fig).unwrap());
+        assert_eq!((image.width(), image.height()), (800, 400));
+        let white = image.pixel(0, 0).unwrap();
+        assert_eq!((white.red(), white.green(), white.blue(), white.alpha()), (255, 255, 255, 255), "background");
+
+        // The left axis, a 1 px line on the pixel boundary (so two grey pixel columns) just left
+        // of the plotting area, all the way down.
+        let layout = &layout_figure(&fig).unwrap()[0];
+        let x0 = (PAD + layout.left) as u32;
+        let y0 = layout.top as u32;
+        let is_axis =
+            |p: resvg::tiny_skia::PremultipliedColorU8| p.red() < 170 && p.red() == p.green() && p.green() == p.blue();
+        let rows_with_axis =
+            (y0..y0 + layout.plot_h).filter(|&y| (x0 - 3..=x0).any(|x| is_axis(image.pixel(x, y).unwrap()))).count();
+        assert!(rows_with_axis as u32 >= layout.plot_h - 2, "{rows_with_axis} of {} rows", layout.plot_h);
+
+        // Both series, in their colours.
+        for colour in &PALETTE[..2] {
+            let n = image.pixels().iter().filter(|p| is_near(**p, *colour)).count();
+            assert!(n > 500, "{n} pixels of {colour:?}");
+        }
+    }
+
+    #[test]
+    fn png_draws_text_when_a_font_exists() {
+        if let Some(warning) = png_font_warning() {
+            println!("note: skipping the PNG text check: {warning}");
+            return;
+        }
+        let t = linspace(0.0, 10.0, 50);
+        let s: Vec<f64> = t.iter().map(|t| t.sin()).collect();
+        // A blank title keeps the layout, so only the title band may differ.
+        let titled = decode_png(&render_png(&two_waves("Title", &t, &s, &s)).unwrap());
+        let blank = decode_png(&render_png(&two_waves(" ", &t, &s, &s)).unwrap());
+        let top = layout_figure(&two_waves("Title", &t, &s, &s)).unwrap()[0].top as usize;
+        let width = titled.width() as usize;
+        let (band, below) = (0..titled.pixels().len())
+            .filter(|&i| titled.pixels()[i] != blank.pixels()[i])
+            .partition::<Vec<usize>, _>(|&i| i / width < top);
+        assert!(below.is_empty(), "{} pixels differ below the title band", below.len());
+        let dark = band.iter().filter(|&&i| is_dark(titled.pixels()[i])).count();
+        assert!(dark > 50, "only {dark} dark title pixels");
     }
 
     #[test]
