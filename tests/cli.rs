@@ -159,6 +159,10 @@ fn simulate_out_writes_data_and_plots_and_never_an_input() {
     for f in ["case4.csv", "case4-trajectory.svg", "case4-angles.svg", "case4-energy.svg"] {
         assert!(out.join(f).is_file(), "{f}");
     }
+    for f in ["case4-trajectory.png", "case4-angles.png", "case4-energy.png"] {
+        assert!(std::fs::read(out.join(f)).unwrap().starts_with(b"\x89PNG"), "{f}");
+        assert!(text(&o).0.contains(f), "{f} is named among the files written");
+    }
     // a scenario whose output would land on the scenario file itself is refused
     let scenario = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/case4.toml")).unwrap();
     let trap = write(dir.path(), "trap.csv", &scenario.replace("name = \"case4\"", "name = \"trap\""));
@@ -197,6 +201,13 @@ fn report_writes_an_index_with_the_four_cases() {
     }
     assert!(index.contains("traction.svg") && index.contains("Steepest climbable inclination"));
     assert!(dir.path().join("traction.csv").is_file() && dir.path().join("traction.svg").is_file());
+    // every SVG has its PNG
+    for entry in std::fs::read_dir(dir.path()).unwrap() {
+        let svg = entry.unwrap().path();
+        if svg.extension().is_some_and(|e| e == "svg") {
+            assert!(svg.with_extension("png").is_file(), "no PNG beside {}", svg.display());
+        }
+    }
 }
 
 #[test]

@@ -518,7 +518,7 @@ fn inverse_out_writes_csv_json_and_plots_and_never_an_input() {
     let o = modyn(&["inverse", "models/lift.toml", "--task", "tasks/lift.toml", "--out", d]);
     let (out, err) = text(&o);
     assert!(o.status.success(), "{err}");
-    for name in ["lift.csv", "lift.json", "lift-force.svg", "lift-power.svg"] {
+    for name in ["lift.csv", "lift.json", "lift-force.svg", "lift-force.png", "lift-power.svg", "lift-power.png"] {
         let p = dir.path().join(name);
         assert!(p.is_file() && out.contains(&p.display().to_string()), "{name}: {out}");
     }

@@ -8,6 +8,7 @@ use clap::ValueEnum;
 use super::UserError;
 use crate::model::Model;
 use crate::report::inverse::{file_stem, plot_paths, run_csv, run_json, summary_text, write_plots};
+use crate::report::plot::png_path;
 use crate::sim::inverse::{DEFAULT_SAMPLE_DT_S, inverse};
 
 /// Output format of `modyn inverse`.
@@ -56,16 +57,18 @@ pub fn run(
     let csv_path = dir.join(format!("{stem}.csv"));
     let json_path = dir.join(format!("{stem}.json"));
     let plots = plot_paths(dir, &stem);
+    let pngs: Vec<_> = plots.iter().map(|p| png_path(p)).collect();
     let inputs = [model_path, task_path];
-    for p in [&csv_path, &json_path].into_iter().chain(&plots) {
+    for p in [&csv_path, &json_path].into_iter().chain(&plots).chain(&pngs) {
         crate::io::ensure_not_input(p, &inputs)?;
     }
     crate::io::write_atomic(&csv_path, run_csv(&run).as_bytes())?;
     let json = serde_json::to_string_pretty(&run_json(&chain, &task, &run))? + "\n";
     crate::io::write_atomic(&json_path, json.as_bytes())?;
-    write_plots(&plots, &task, &run)?;
+    let written = write_plots(&plots, &task, &run)?;
+    super::warn_if_png_lacks_text();
     let mut report = summary_text(&chain, &task, &run);
-    for p in [&csv_path, &json_path].into_iter().chain(&plots) {
+    for p in [&csv_path, &json_path].into_iter().chain(&written) {
         report += &format!("wrote {}\n", p.display());
     }
     super::emit(&report)

@@ -237,6 +237,14 @@ fn emit(text: &str) -> anyhow::Result<()> {
     }
 }
 
+/// Prints to standard error that the PNG plots just written have no text, if no system font
+/// was found (the SVGs are complete either way).
+fn warn_if_png_lacks_text() {
+    if let Some(w) = crate::report::plot::png_font_warning() {
+        eprintln!("warning: {w}");
+    }
+}
+
 /// Loads a model and prints its warnings to standard error.
 fn load_model(path: &std::path::Path) -> anyhow::Result<crate::model::Model> {
     let (model, warnings) = crate::model::load(path)?;

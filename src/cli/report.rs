@@ -6,5 +6,6 @@ use crate::model::file::builtin;
 
 pub fn run(out: &Path) -> anyhow::Result<()> {
     let index = crate::report::write_report(out, &builtin::articulated_inspection())?;
+    super::warn_if_png_lacks_text();
     super::emit(&format!("wrote {}\n", index.display()))
 }

@@ -74,13 +74,16 @@ fn deliver(
     let data = dir.join(format!("{name}.{ext}"));
     crate::io::ensure_not_input(&data, inputs)?;
     for plot in plot_names {
-        crate::io::ensure_not_input(&dir.join(format!("{name}-{plot}.svg")), inputs)?;
+        let svg = dir.join(format!("{name}-{plot}.svg"));
+        crate::io::ensure_not_input(&svg, inputs)?;
+        crate::io::ensure_not_input(&crate::report::plot::png_path(&svg), inputs)?;
     }
     crate::io::write_atomic(&data, text.as_bytes())?;
     let mut report = format!("{summary}\nwrote {}\n", data.display());
     for p in plots(dir)? {
         report += &format!("wrote {}\n", p.display());
     }
+    super::warn_if_png_lacks_text();
     super::emit(&report)
 }
 

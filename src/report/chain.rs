@@ -60,7 +60,8 @@ pub fn run_json(chain: &Chain, run: &ChainRun) -> serde_json::Value {
     })
 }
 
-/// Writes `{stem}-motion.svg` (positions and velocities) and `{stem}-energy.svg` into `dir`.
+/// Writes `{stem}-motion.svg` (positions and velocities) and `{stem}-energy.svg` into `dir`,
+/// each with its PNG, and returns their paths.
 pub fn write_plots(dir: &Path, stem: &str, chain: &Chain, run: &ChainRun) -> Result<Vec<PathBuf>, PlotError> {
     let n = chain.dof();
     let pick = |f: &dyn Fn(usize) -> f64| (0..run.t_s.len()).map(f).collect::<Vec<f64>>();

@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::plot::{Figure, Panel, PlotError, Series, write_svg};
+use super::plot::{Figure, Panel, PlotError, Series, write_svg_and_png};
 use crate::model::{Chain, JointKind};
 use crate::sim::inverse::{InverseRun, ModuleRun};
 use crate::sim::task::Task;
@@ -206,15 +206,18 @@ fn kind_name(kind: JointKind) -> &'static str {
     }
 }
 
-/// The plots `write_plots` writes for the task file stem `stem`: `{stem}-force.svg`,
-/// `{stem}-power.svg` and `{stem}-profile.svg` (the motion itself).
+/// The SVG plots `write_plots` writes for the task file stem `stem`: `{stem}-force.svg`,
+/// `{stem}-power.svg` and `{stem}-profile.svg` (the motion itself); each gets a PNG beside it
+/// ([`super::plot::png_path`]).
 pub fn plot_paths(dir: &Path, stem: &str) -> Vec<PathBuf> {
     ["force", "power", "profile"].iter().map(|name| dir.join(format!("{stem}-{name}.svg"))).collect()
 }
 
 /// Writes the force/torque figure (one panel per module) and the power figure (one line per
-/// module; below it the total, for more than one module) to `paths` (from [`plot_paths`]).
-pub fn write_plots(paths: &[PathBuf], task: &Task, run: &InverseRun) -> Result<(), PlotError> {
+/// module; below it the total, for more than one module) and the motion profile to the SVGs
+/// `paths` (from [`plot_paths`]) and their PNGs; returns the paths written, each SVG followed by
+/// its PNG.
+pub fn write_plots(paths: &[PathBuf], task: &Task, run: &InverseRun) -> Result<Vec<PathBuf>, PlotError> {
     let titles: Vec<String> = run
         .modules
         .iter()
@@ -287,10 +290,11 @@ pub fn write_plots(paths: &[PathBuf], task: &Task, run: &InverseRun) -> Result<(
         width_px: 900,
         panel_height_px: 320,
     };
-    write_svg(&paths[0], &force)?;
-    write_svg(&paths[1], &power)?;
-    write_svg(&paths[2], &profile)?;
-    Ok(())
+    let mut written = Vec::with_capacity(2 * paths.len());
+    for (path, figure) in paths.iter().zip([&force, &power, &profile]) {
+        written.extend(write_svg_and_png(path, figure)?);
+    }
+    Ok(written)
 }
 
 #[cfg(test)]

@@ -215,13 +215,12 @@ pub fn write_svg_and_png(svg_path: &Path, figure: &Figure) -> Result<[PathBuf; 2
     Ok([svg_path.to_path_buf(), png_path])
 }
 
-/// Writes each `(name, figure)` as `{stem}-{name}.svg` in `dir`; returns the paths written.
+/// Writes each `(name, figure)` as `{stem}-{name}.svg` and `{stem}-{name}.png` in `dir`; returns
+/// the paths written, each SVG followed by its PNG.
 pub fn write_figures(dir: &Path, stem: &str, figures: &[(&str, Figure)]) -> Result<Vec<PathBuf>, PlotError> {
-    let mut written = Vec::new();
+    let mut written = Vec::with_capacity(2 * figures.len());
     for (name, figure) in figures {
-        let path = dir.join(format!("{stem}-{name}.svg"));
-        write_svg(&path, figure)?;
-        written.push(path);
+        written.extend(write_svg_and_png(&dir.join(format!("{stem}-{name}.svg")), figure)?);
     }
     Ok(written)
 }
@@ -1048,6 +1047,22 @@ mod tests {
         assert!(below.is_empty(), "{} pixels differ below the title band", below.len());
         let dark = band.iter().filter(|&&i| is_dark(titled.pixels()[i])).count();
         assert!(dark > 50, "only {dark} dark title pixels");
+    }
+
+    #[test]
+    fn write_figures_writes_svg_and_png() {
+        let dir = tempfile::tempdir().unwrap();
+        let x = [0.0, 1.0, 2.0];
+        let figures = [
+            ("one", one_panel("One", vec![Series { label: "a", x: &x, y: &x }], false)),
+            ("two", one_panel("Two", vec![Series { label: "b", x: &x, y: &x }], false)),
+        ];
+        let written = write_figures(dir.path(), "fig", &figures).unwrap();
+        let names: Vec<_> = written.iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
+        assert_eq!(names, ["fig-one.svg", "fig-one.png", "fig-two.svg", "fig-two.png"]);
+        assert!(std::fs::read_to_string(&written[2]).unwrap().contains("Two"));
+        let image = decode_png(&std::fs::read(&written[3]).unwrap());
+        assert_eq!((image.width(), image.height()), (800, 400));
     }
 
     #[test]

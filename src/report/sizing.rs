@@ -6,7 +6,7 @@ use std::path::Path;
 
 use serde_json::{Value, json};
 
-use super::plot::{Figure, Panel, Series, write_svg};
+use super::plot::{Figure, Panel, Series, write_svg_and_png};
 use super::vehicle::ReportError;
 use crate::model::drive::Drive;
 use crate::model::{Chain, ChainState};
@@ -199,7 +199,7 @@ fn paper_requirement() -> Requirements {
 }
 
 /// A torque–time figure against the motor's rated and peak torque, and the torque–speed path
-/// over its limits.
+/// over its limits, each as SVG and PNG; returns the SVGs' file names.
 fn duty_figures(dir: &Path, d: &DriveDuty, motor: &Motor) -> Result<Vec<String>, ReportError> {
     let t: Vec<f64> = d.cycle.samples().iter().map(|s| s.t_s).collect();
     let torque: Vec<f64> = d.cycle.samples().iter().map(|s| s.torque_nm).collect();
@@ -251,8 +251,8 @@ fn duty_figures(dir: &Path, d: &DriveDuty, motor: &Motor) -> Result<Vec<String>,
         panel_height_px: 380,
     };
     let names = [format!("sizing-{}-torque.svg", d.module), format!("sizing-{}-torque-speed.svg", d.module)];
-    write_svg(&dir.join(&names[0]), &time)?;
-    write_svg(&dir.join(&names[1]), &speed)?;
+    write_svg_and_png(&dir.join(&names[0]), &time)?;
+    write_svg_and_png(&dir.join(&names[1]), &speed)?;
     Ok(names.to_vec())
 }
 
@@ -420,7 +420,7 @@ fn base_force_figure(dir: &Path, chain: &Chain, run: &InverseRun) -> Result<Stri
         width_px: 900,
         panel_height_px: 380,
     };
-    write_svg(&dir.join("sizing-base-force.svg"), &figure)?;
+    write_svg_and_png(&dir.join("sizing-base-force.svg"), &figure)?;
     let peak = |x: &[f64]| x.iter().fold(0.0f64, |a, b| a.max(b.abs()));
     Ok(format!(
         "Along the task the exact axial force peaks at {:.1} N; eq 29 as printed asks for {:.1} N, almost all of it \

@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use super::plot::{Figure, Panel, PlotError, Series, write_svg};
+use super::plot::{Figure, Panel, PlotError, Series, write_svg_and_png};
 use super::table::{csv_optional, fmt, markdown};
 use super::vehicle::ReportError;
 use crate::model::Vehicle;
@@ -238,8 +238,9 @@ fn series<'a>(list: &[(&'a str, &'a Points)]) -> Vec<Series<'a>> {
         .collect()
 }
 
-/// Writes the plot: least press force per leg and the spring's press, torque per driven wheel
-/// (at the least press and with the spring's press) and the motor limit, against γ.
+/// Writes the plot to the SVG `path` and its PNG beside it: least press force per leg and the
+/// spring's press, torque per driven wheel (at the least press and with the spring's press) and
+/// the motor limit, against γ.
 pub fn write_plot(path: &Path, table: &TractionTable) -> Result<(), PlotError> {
     let min_press = points(table, |r| r.min_press_force_per_leg_n);
     let spring_press = points(table, |r| Some(r.press_force_per_leg_n));
@@ -271,7 +272,7 @@ pub fn write_plot(path: &Path, table: &TractionTable) -> Result<(), PlotError> {
         width_px: 900,
         panel_height_px: 360,
     };
-    write_svg(path, &figure)
+    write_svg_and_png(path, &figure).map(|_| ())
 }
 
 /// Degrees between the points of the report's plot.
@@ -280,8 +281,9 @@ const PLOT_STEP_DEG: f64 = 1.0;
 /// Degrees between the rows of the report's Markdown table.
 const MARKDOWN_STEP_DEG: f64 = 15.0;
 
-/// Writes `traction.csv` (γ = 0..90° every 5°) and `traction.svg` into `dir` and returns the
-/// Markdown section. A vehicle without `[wall_press]` or `[traction]` gets a short note instead.
+/// Writes `traction.csv` (γ = 0..90° every 5°), `traction.svg` and `traction.png` into `dir` and
+/// returns the Markdown section. A vehicle without `[wall_press]` or `[traction]` gets a short note
+/// instead.
 pub fn section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportError> {
     let mut md = String::from("## Seed 001: wheel traction and wall press in an inclined pipe (section 3.3)\n\n");
     let Some(inputs) = TractionInputs::from_vehicle(vehicle) else {
@@ -390,7 +392,7 @@ mod tests {
         let csv = std::fs::read_to_string(dir.path().join("traction.csv")).unwrap();
         assert_eq!(csv.lines().count(), 1 + 19, "header and γ = 0, 5, …, 90");
         assert!(csv.starts_with("incline_deg,min_press_force_per_leg_n,"));
-        assert!(dir.path().join("traction.svg").is_file());
+        assert!(dir.path().join("traction.svg").is_file() && dir.path().join("traction.png").is_file());
         assert_eq!(md.matches("\n| ").count(), 1 + 7, "the header and γ = 0, 15, …, 90");
         assert!(md.contains("Steepest climbable inclination") && md.contains("E001-13"), "{md}");
         let table = TractionInputs::from_vehicle(&v).unwrap().table(5.0).unwrap();

@@ -100,7 +100,7 @@ fn series_of<'a>(cols: &'a [Columns], names: &'a [String], pick: fn(&Columns) ->
 }
 
 /// Writes `{stem}-trajectory.svg`, `{stem}-angles.svg` and `{stem}-energy.svg` into `dir`
-/// (like Figures 4.1-4.3) and returns their paths.
+/// (like Figures 4.1-4.3), each with its PNG, and returns their paths.
 pub fn write_plots(dir: &Path, stem: &str, title: &str, runs: &[Labelled]) -> Result<Vec<PathBuf>, PlotError> {
     let cols: Vec<Columns> = runs.iter().map(|r| columns(r.vehicle, r.run)).collect();
     let named = |prefix: &str| -> Vec<String> {
