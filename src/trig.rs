@@ -17,20 +17,20 @@
 
 use std::f64::consts::FRAC_PI_4;
 
-// sin x ≈ x + S1 x³ + … + S6 x¹³ on |x| ≤ π/4 (k_sin.c)
-const S1: f64 = -1.666_666_666_666_663_243_48e-1;
-const S2: f64 = 8.333_333_333_322_489_461_24e-3;
-const S3: f64 = -1.984_126_982_985_794_931_34e-4;
-const S4: f64 = 2.755_731_370_707_006_767_89e-6;
-const S5: f64 = -2.505_076_025_340_686_341_95e-8;
-const S6: f64 = 1.589_690_995_211_550_102_21e-10;
-// cos x ≈ 1 − x²/2 + C1 x⁴ + … + C6 x¹⁴ on |x| ≤ π/4 (k_cos.c)
-const C1: f64 = 4.166_666_666_666_660_190_37e-2;
-const C2: f64 = -1.388_888_888_887_410_957_49e-3;
-const C3: f64 = 2.480_158_728_947_672_941_78e-5;
-const C4: f64 = -2.755_731_435_139_066_330_35e-7;
-const C5: f64 = 2.087_572_321_298_174_827_90e-9;
-const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+// sin x ≈ x + S1 x³ + … + S6 x¹³ on |x| ≤ π/4 (k_sin.c; the bit patterns it gives)
+const S1: f64 = f64::from_bits(0xBFC55555_55555549); // -0.16666666666666632
+const S2: f64 = f64::from_bits(0x3F811111_1110F8A6); // 0.00833333333332249
+const S3: f64 = f64::from_bits(0xBF2A01A0_19C161D5); // -0.0001984126982985795
+const S4: f64 = f64::from_bits(0x3EC71DE3_57B1FE7D); // 2.7557313707070068e-06
+const S5: f64 = f64::from_bits(0xBE5AE5E6_8A2B9CEB); // -2.5050760253406863e-08
+const S6: f64 = f64::from_bits(0x3DE5D93A_5ACFD57C); // 1.58969099521155e-10
+// cos x ≈ 1 − x²/2 + C1 x⁴ + … + C6 x¹⁴ on |x| ≤ π/4 (k_cos.c; the bit patterns it gives)
+const C1: f64 = f64::from_bits(0x3FA55555_5555554C); // 0.0416666666666666
+const C2: f64 = f64::from_bits(0xBF56C16C_16C15177); // -0.001388888888887411
+const C3: f64 = f64::from_bits(0x3EFA01A0_19CB1590); // 2.480158728947673e-05
+const C4: f64 = f64::from_bits(0xBE927E4F_809C52AD); // -2.7557314351390663e-07
+const C5: f64 = f64::from_bits(0x3E21EE9E_BDB4B1C4); // 2.087572321298175e-09
+const C6: f64 = f64::from_bits(0xBDA8FAE9_BE8838D4); // -1.1359647557788195e-11
 
 /// Below this |x|, sin x = x and cos x = 1 in double precision (2⁻²⁷ √2, libm's threshold).
 const TINY: f64 = 1.053_671_212_772_350_9e-8;
