@@ -100,8 +100,8 @@ pub enum Command {
     /// for a ball-screw module and every drive's duty cycle along a task; for the vehicle, the
     /// wheel motor that holds it in a vertical pipe. Each with a motor choice from the catalogue.
     Size {
-        /// Model file (TOML: a chain with [modules.drive] tables, or the vehicle with [wall_press]
-        /// and [traction]).
+        /// Model file (TOML: a chain with [modules.drive] tables, or the vehicle with wall-press
+        /// and traction tables).
         model: PathBuf,
         /// Task file (TOML): size every drive along it.
         #[arg(long)]
