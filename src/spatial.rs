@@ -7,7 +7,7 @@
 //! coordinates, x_parent = R x_child + p. Hand-written: the Rust spatial-algebra crates are
 //! tied to their simulators (rapier) or not generic over the scalar.
 
-use nalgebra::{Matrix3, RealField, Vector3};
+use nalgebra::{Matrix3, RealField, Vector3, convert};
 
 /// A spatial motion vector (ω, v): angular velocity and the velocity of the frame's origin.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -155,15 +155,22 @@ impl<T: RealField + Copy> Transform<T> {
     /// A child-frame inertia in parent coordinates: m, h' = R h + m p and
     /// I' = R I Rᵀ + 2 (h'·p) 1 − p h'ᵀ − h' pᵀ + m (|p|² 1 − p pᵀ)
     /// (the parallel-axis theorem, written with the first moment so that nothing is divided).
+    ///
+    /// Evaluated as a symmetric matrix: with u = R h + (m/2) p the last four terms are
+    /// 2 (u·p) 1 − (p uᵀ + u pᵀ), and R I Rᵀ is formed on its upper triangle only (I is
+    /// symmetric), 60 multiplications instead of 99.
     pub fn inertia_to_parent(&self, i: &Inertia<T>) -> Inertia<T> {
         let (m, r, p) = (i.mass, &self.rotation, &self.translation);
         let h = r * i.first_moment; // R h, the first moment about the child origin in parent axes
-        let two = T::one() + T::one();
-        let rotational = r * i.rotational * r.transpose()
-            + Matrix3::identity() * (two * h.dot(p) + m * p.norm_squared())
-            - p * h.transpose()
-            - h * p.transpose()
-            - p * p.transpose() * m;
+        let half_m = m * convert::<f64, T>(0.5);
+        let u = h + p * half_m;
+        let a = r * i.rotational; // R I; then (R I Rᵀ)_jk = Σ_l a_jl r_kl
+        let rir = |j: usize, k: usize| a[(j, 0)] * r[(k, 0)] + a[(j, 1)] * r[(k, 1)] + a[(j, 2)] * r[(k, 2)];
+        let diagonal = (u.dot(p)) * convert::<f64, T>(2.0);
+        let entry = |j: usize, k: usize| rir(j, k) - (p[j] * u[k] + u[j] * p[k]);
+        let (xx, yy, zz) = (entry(0, 0) + diagonal, entry(1, 1) + diagonal, entry(2, 2) + diagonal);
+        let (xy, xz, yz) = (entry(0, 1), entry(0, 2), entry(1, 2));
+        let rotational = Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
         Inertia { mass: m, first_moment: h + p * m, rotational }
     }
 }
