@@ -44,7 +44,7 @@ pub struct Workspace<T: RealField + Copy = f64> {
     gravity: Vector3<T>,
     /// parent_from_body of each module at the last q (filled by every algorithm).
     parent_from_body: Vec<Transform<T>>,
-    /// Body velocities in body frames (filled by [`rnea`], [`kinetic_energy`]).
+    /// Body velocities in body frames (filled by [`rnea`], [`kinetic_energy`], [`coriolis_matrix`]).
     velocity: Vec<Motion<T>>,
     /// Body accelerations, gravity included (filled by [`rnea`]).
     acceleration: Vec<Motion<T>>,
@@ -268,18 +268,28 @@ fn crba_at_transforms<T: RealField + Copy>(ws: &mut Workspace<T>) -> &DMatrix<T>
     &ws.mass
 }
 
+/// RNEA's velocity pass alone: fills `ws.parent_from_body` and `ws.velocity` at (q, q̇).
+fn velocities<T: RealField + Copy>(ws: &mut Workspace<T>, q: &[T], qd: &[T]) {
+    let mut v_parent = Motion::zero();
+    for i in 0..ws.dof() {
+        let joint = &ws.joints[i];
+        let x = joint.transform(q[i]);
+        let v = x.motion_to_child(&v_parent) + joint.subspace().scale(qd[i]);
+        ws.parent_from_body[i] = x;
+        ws.velocity[i] = v;
+        v_parent = v;
+    }
+}
+
 /// Kinetic energy ½ Σ v_iᵀ I_i v_i [J].
 pub fn kinetic_energy<T: RealField + Copy>(ws: &mut Workspace<T>, q: &[T], qd: &[T]) -> T {
     check_len(ws, "q", q);
     check_len(ws, "qd", qd);
-    let mut v_parent = Motion::zero();
-    let mut energy = T::zero();
-    for i in 0..ws.dof() {
-        let joint = ws.joints[i];
-        let v = joint.transform(q[i]).motion_to_child(&v_parent) + joint.subspace().scale(qd[i]);
-        energy += v.dot(&joint.inertia.times(&v));
-        v_parent = v;
-    }
+    velocities(ws, q, qd);
+    let energy = (0..ws.dof()).fold(T::zero(), |e, i| {
+        let v = &ws.velocity[i];
+        e + v.dot(&ws.joints[i].inertia.times(v))
+    });
     energy * convert::<f64, T>(0.5)
 }
 
@@ -406,8 +416,10 @@ impl CoriolisWorkspace {
 ///   ∂F_{i−1} = ∂f_{i−1} + X ∂F_i,   C_ij = ½ S_iᵀ ∂F_i.
 /// Both derivatives vanish for bodies before j (i < j). Gravity does not depend on q̇.
 pub fn coriolis_matrix<'w>(cw: &'w mut CoriolisWorkspace, q: &[f64], qd: &[f64]) -> &'w DMatrix<f64> {
+    check_len(&cw.ws, "q", q);
+    check_len(&cw.ws, "qd", qd);
     let n = cw.ws.dof();
-    bias(&mut cw.ws, q, qd); // fills the transforms and body velocities
+    velocities(&mut cw.ws, q, qd);
     for i in 0..n {
         cw.momentum[i] = cw.ws.joints[i].inertia.times(&cw.ws.velocity[i]);
     }
