@@ -22,20 +22,21 @@ pub const STATE_LEN: usize = 8;
 
 /// The simulator's ODE (public for benchmarks): the vehicle's compiled body-speed rows and the
 /// scenario's inputs.
-pub struct VehicleOde<'a> {
+pub struct VehicleOde {
     kernel: BodySpeeds,
     radius_m: f64,
-    inputs: &'a super::scenario::Inputs,
+    /// A copy, next to the kernel's constants.
+    inputs: super::scenario::Inputs,
 }
 
-impl<'a> VehicleOde<'a> {
+impl VehicleOde {
     /// The ODE of `vehicle` driven by `inputs`.
-    pub fn new(vehicle: &Vehicle, inputs: &'a super::scenario::Inputs) -> VehicleOde<'a> {
-        VehicleOde { kernel: BodySpeeds::new(vehicle), radius_m: vehicle.wheels.radius_m, inputs }
+    pub fn new(vehicle: &Vehicle, inputs: &super::scenario::Inputs) -> VehicleOde {
+        VehicleOde { kernel: BodySpeeds::new(vehicle), radius_m: vehicle.wheels.radius_m, inputs: *inputs }
     }
 }
 
-impl OdeSystem<STATE_LEN> for VehicleOde<'_> {
+impl OdeSystem<STATE_LEN> for VehicleOde {
     #[inline(always)]
     fn rhs(&mut self, t: f64, y: &SVector<f64, STATE_LEN>) -> SVector<f64, STATE_LEN> {
         let eta_dot = Vector2::new(y[2], y[3]);
