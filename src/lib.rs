@@ -13,7 +13,7 @@
 //!              sizing               ball screw (seed 000), traction and wall press (seed 001),
 //!                                   motor catalogue, transmissions, duty cycles, motor choice
 //!                                               │
-//!              report               CSV / JSON / Markdown tables, SVG plots
+//!              report               CSV / JSON / Markdown tables, SVG and PNG plots
 //!              cli                  the `modyn` command (no physics)
 //! ```
 //!
