@@ -1,17 +1,51 @@
 //! Six-dimensional spatial algebra (Featherstone, *Rigid Body Dynamics Algorithms*, 2008,
-//! ch. 2), written with 3-vectors rather than 6 × 6 matrices, generic over the scalar so that
-//! dual numbers flow through the recursive algorithms.
+//! ch. 2), written with 3-vectors rather than 6 × 6 matrices, generic over the scalar
+//! ([`Number`]) so that dual numbers flow through the recursive algorithms, and so that the
+//! symbolic layer can trace them into straight-line code.
 //!
 //! Conventions: a [`Motion`] (twist) or [`Force`] (wrench) is expressed in one frame and taken
 //! at that frame's origin. `parent_from_child: Transform` maps child coordinates to parent
 //! coordinates, x_parent = R x_child + p. Hand-written: the Rust spatial-algebra crates are
 //! tied to their simulators (rapier) or not generic over the scalar.
 
-use nalgebra::{Matrix3, RealField, Vector3, convert};
+use nalgebra::{ClosedAddAssign, ClosedMulAssign, ClosedSubAssign, Matrix3, RealField, Vector3};
+use num_traits::{One, Zero};
+
+/// The scalar of the spatial algebra and the chain algorithms: a commutative ring with
+/// constants from f64 and the sine and cosine. Every `RealField` is one (f64, num-dual's dual
+/// numbers); so is [`Sym`](crate::dynamics::symbolic::trace::Sym), which records the arithmetic
+/// done with it as a straight-line program for code generation. Nothing here divides, takes a
+/// root or compares, so a traced run is the algorithm itself.
+pub trait Number:
+    nalgebra::Scalar
+    + Copy
+    + Zero
+    + One
+    + ClosedAddAssign
+    + ClosedSubAssign
+    + ClosedMulAssign
+    + std::ops::Neg<Output = Self>
+{
+    /// The constant x.
+    fn constant(x: f64) -> Self;
+    /// (sin x, cos x), x in radians.
+    fn sin_and_cos(self) -> (Self, Self);
+}
+
+impl<T: RealField + Copy> Number for T {
+    #[inline]
+    fn constant(x: f64) -> T {
+        nalgebra::convert(x)
+    }
+    #[inline]
+    fn sin_and_cos(self) -> (T, T) {
+        self.sin_cos()
+    }
+}
 
 /// A spatial motion vector (ω, v): angular velocity and the velocity of the frame's origin.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Motion<T: RealField + Copy> {
+pub struct Motion<T: Number> {
     /// Angular part ω [rad/s] (or rad/s² for accelerations).
     pub angular: Vector3<T>,
     /// Linear part v [m/s] (or m/s²), at the frame's origin.
@@ -20,7 +54,7 @@ pub struct Motion<T: RealField + Copy> {
 
 /// A spatial force vector (n, f): moment about the frame's origin and force.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Force<T: RealField + Copy> {
+pub struct Force<T: Number> {
     /// Moment n about the origin [N·m].
     pub angular: Vector3<T>,
     /// Force f [N].
@@ -29,7 +63,7 @@ pub struct Force<T: RealField + Copy> {
 
 /// A rigid transform: x_parent = rotation · x_child + translation.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Transform<T: RealField + Copy> {
+pub struct Transform<T: Number> {
     /// Rotation matrix R (parent from child).
     pub rotation: Matrix3<T>,
     /// Position p of the child's origin in the parent [m].
@@ -39,7 +73,7 @@ pub struct Transform<T: RealField + Copy> {
 /// Spatial inertia about a frame's origin: mass m, first moment h = m c, rotational inertia
 /// I_o about the origin (= I_c + m (|c|² 1 − c cᵀ)).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Inertia<T: RealField + Copy> {
+pub struct Inertia<T: Number> {
     /// Mass [kg].
     pub mass: T,
     /// First moment m c [kg·m].
@@ -48,7 +82,7 @@ pub struct Inertia<T: RealField + Copy> {
     pub rotational: Matrix3<T>,
 }
 
-impl<T: RealField + Copy> Motion<T> {
+impl<T: Number> Motion<T> {
     /// The zero motion.
     pub fn zero() -> Self {
         Motion { angular: Vector3::zeros(), linear: Vector3::zeros() }
@@ -85,7 +119,7 @@ impl<T: RealField + Copy> Motion<T> {
     }
 }
 
-impl<T: RealField + Copy> std::ops::Add for Motion<T> {
+impl<T: Number> std::ops::Add for Motion<T> {
     type Output = Motion<T>;
     #[inline]
     fn add(self, o: Motion<T>) -> Motion<T> {
@@ -93,14 +127,14 @@ impl<T: RealField + Copy> std::ops::Add for Motion<T> {
     }
 }
 
-impl<T: RealField + Copy> Force<T> {
+impl<T: Number> Force<T> {
     /// The zero force.
     pub fn zero() -> Self {
         Force { angular: Vector3::zeros(), linear: Vector3::zeros() }
     }
 }
 
-impl<T: RealField + Copy> std::ops::Add for Force<T> {
+impl<T: Number> std::ops::Add for Force<T> {
     type Output = Force<T>;
     #[inline]
     fn add(self, o: Force<T>) -> Force<T> {
@@ -108,7 +142,7 @@ impl<T: RealField + Copy> std::ops::Add for Force<T> {
     }
 }
 
-impl<T: RealField + Copy> std::ops::AddAssign for Force<T> {
+impl<T: Number> std::ops::AddAssign for Force<T> {
     #[inline]
     fn add_assign(&mut self, o: Force<T>) {
         self.angular += o.angular;
@@ -116,7 +150,7 @@ impl<T: RealField + Copy> std::ops::AddAssign for Force<T> {
     }
 }
 
-impl<T: RealField + Copy> Transform<T> {
+impl<T: Number> Transform<T> {
     /// The identity.
     pub fn identity() -> Self {
         Transform { rotation: Matrix3::identity(), translation: Vector3::zeros() }
@@ -162,11 +196,11 @@ impl<T: RealField + Copy> Transform<T> {
     pub fn inertia_to_parent(&self, i: &Inertia<T>) -> Inertia<T> {
         let (m, r, p) = (i.mass, &self.rotation, &self.translation);
         let h = r * i.first_moment; // R h, the first moment about the child origin in parent axes
-        let half_m = m * convert::<f64, T>(0.5);
+        let half_m = m * T::constant(0.5);
         let u = h + p * half_m;
         let a = r * i.rotational; // R I; then (R I Rᵀ)_jk = Σ_l a_jl r_kl
         let rir = |j: usize, k: usize| a[(j, 0)] * r[(k, 0)] + a[(j, 1)] * r[(k, 1)] + a[(j, 2)] * r[(k, 2)];
-        let diagonal = (u.dot(p)) * convert::<f64, T>(2.0);
+        let diagonal = (u.dot(p)) * T::constant(2.0);
         let entry = |j: usize, k: usize| rir(j, k) - (p[j] * u[k] + u[j] * p[k]);
         let (xx, yy, zz) = (entry(0, 0) + diagonal, entry(1, 1) + diagonal, entry(2, 2) + diagonal);
         let (xy, xz, yz) = (entry(0, 1), entry(0, 2), entry(1, 2));
@@ -177,11 +211,11 @@ impl<T: RealField + Copy> Transform<T> {
 
 /// m (|c|² 1 − c cᵀ): the inertia of a point mass m at c about the origin.
 #[inline]
-fn point_mass_inertia<T: RealField + Copy>(m: T, c: &Vector3<T>) -> Matrix3<T> {
-    (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * m
+fn point_mass_inertia<T: Number>(m: T, c: &Vector3<T>) -> Matrix3<T> {
+    (Matrix3::identity() * c.dot(c) - c * c.transpose()) * m
 }
 
-impl<T: RealField + Copy> Inertia<T> {
+impl<T: Number> Inertia<T> {
     /// A body of mass m with centre of mass c and inertia I_c about it.
     pub fn from_com(mass: T, com: Vector3<T>, about_com: Matrix3<T>) -> Self {
         Inertia { mass, first_moment: com * mass, rotational: about_com + point_mass_inertia(mass, &com) }
@@ -197,7 +231,7 @@ impl<T: RealField + Copy> Inertia<T> {
     }
 }
 
-impl<T: RealField + Copy> std::ops::AddAssign for Inertia<T> {
+impl<T: Number> std::ops::AddAssign for Inertia<T> {
     #[inline]
     fn add_assign(&mut self, o: Inertia<T>) {
         self.mass += o.mass;

@@ -15,14 +15,14 @@
 // The recursions index several per-body arrays by the same i, as the textbook writes them.
 #![allow(clippy::needless_range_loop)]
 
-use nalgebra::{DMatrix, DVector, Matrix3, RealField, Vector3, convert};
+use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 
 use crate::model::{Chain, JointKind};
-use crate::spatial::{Force, Inertia, Motion, Transform};
+use crate::spatial::{Force, Inertia, Motion, Number, Transform};
 
 /// One module's constants in the workspace's scalar type.
 #[derive(Debug, Clone, Copy)]
-struct Joint<T: RealField + Copy> {
+struct Joint<T: Number> {
     kind: JointKind,
     axis: Vector3<T>,
     placement: Transform<T>,
@@ -39,7 +39,7 @@ struct Joint<T: RealField + Copy> {
 
 /// Scratch memory for the chain algorithms, for one chain and one thread.
 #[derive(Debug, Clone)]
-pub struct Workspace<T: RealField + Copy = f64> {
+pub struct Workspace<T: Number = f64> {
     joints: Vec<Joint<T>>,
     gravity: Vector3<T>,
     /// parent_from_body of each module at the last q (filled by every algorithm).
@@ -61,35 +61,90 @@ pub struct Workspace<T: RealField + Copy = f64> {
     zeros: DVector<T>,
 }
 
-impl<T: RealField + Copy> Workspace<T> {
-    /// Buffers for `chain`, with its constants converted to the scalar T.
-    pub fn new(chain: &Chain) -> Workspace<T> {
-        let n = chain.dof();
-        let v3 = |v: &Vector3<f64>| v.map(convert::<f64, T>);
-        let m3 = |m: &Matrix3<f64>| m.map(convert::<f64, T>);
-        let joints = chain
+/// One module's numbers in a scalar type: what [`Workspace::from_constants`] is built from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModuleConstants<T: Number> {
+    /// Rotation or translation.
+    pub kind: JointKind,
+    /// The joint axis in the module's frame (a unit vector).
+    pub axis: Vector3<T>,
+    /// The rotation P of the module's frame at q = 0 in the previous one.
+    pub placement_rotation: Matrix3<T>,
+    /// The position of the module's frame origin in the previous one [m].
+    pub placement_m: Vector3<T>,
+    /// The body's mass [kg].
+    pub mass_kg: T,
+    /// The body's centre of mass in the module's frame [m].
+    pub com_m: Vector3<T>,
+    /// The body's inertia tensor about its centre of mass [kg·m²].
+    pub inertia_kg_m2: Matrix3<T>,
+}
+
+impl ModuleConstants<f64> {
+    /// The numbers of every module of `chain`, in order.
+    pub fn of(chain: &Chain) -> Vec<ModuleConstants<f64>> {
+        chain
             .modules
             .iter()
+            .map(|m| ModuleConstants {
+                kind: m.kind,
+                axis: m.axis,
+                placement_rotation: *m.placement_rotation.matrix(),
+                placement_m: m.placement_m,
+                mass_kg: m.body.mass_kg,
+                com_m: m.body.com_m,
+                inertia_kg_m2: m.body.inertia_kg_m2,
+            })
+            .collect()
+    }
+}
+
+impl<T: Number> Workspace<T> {
+    /// Buffers for `chain`, with its constants converted to the scalar T.
+    pub fn new(chain: &Chain) -> Workspace<T> {
+        let v3 = |v: &Vector3<f64>| v.map(T::constant);
+        let m3 = |m: &Matrix3<f64>| m.map(T::constant);
+        let modules: Vec<ModuleConstants<T>> = ModuleConstants::of(chain)
+            .iter()
+            .map(|m| ModuleConstants {
+                kind: m.kind,
+                axis: v3(&m.axis),
+                placement_rotation: m3(&m.placement_rotation),
+                placement_m: v3(&m.placement_m),
+                mass_kg: T::constant(m.mass_kg),
+                com_m: v3(&m.com_m),
+                inertia_kg_m2: m3(&m.inertia_kg_m2),
+            })
+            .collect();
+        Workspace::from_constants(&modules, v3(&chain.gravity_m_s2))
+    }
+
+    /// Buffers for the chain of `modules` (base first) under `gravity_m_s2`, the numbers given
+    /// in the scalar T (for a traced run, some of them symbols).
+    pub fn from_constants(modules: &[ModuleConstants<T>], gravity_m_s2: Vector3<T>) -> Workspace<T> {
+        let n = modules.len();
+        let joints = modules
+            .iter()
             .map(|m| {
-                let mass = convert::<f64, T>(m.body.mass_kg);
-                let p = m.placement_rotation.matrix();
-                let k = m.axis.cross_matrix();
+                let p = m.placement_rotation;
+                let a = m.axis;
+                let k = Matrix3::new(T::zero(), -a.z, a.y, a.z, T::zero(), -a.x, -a.y, a.x, T::zero()); // [a]×
                 Joint {
                     kind: m.kind,
-                    axis: v3(&m.axis),
-                    placement: Transform { rotation: m3(p), translation: v3(&m.placement_m) },
-                    placement_k: m3(&(p * k)),
-                    placement_k2: m3(&(p * k * k)),
-                    placement_axis: v3(&(p * m.axis)),
-                    inertia: Inertia::from_com(mass, v3(&m.body.com_m), m3(&m.body.inertia_kg_m2)),
-                    mass,
-                    com: v3(&m.body.com_m),
+                    axis: m.axis,
+                    placement: Transform { rotation: p, translation: m.placement_m },
+                    placement_k: p * k,
+                    placement_k2: p * k * k,
+                    placement_axis: p * m.axis,
+                    inertia: Inertia::from_com(m.mass_kg, m.com_m, m.inertia_kg_m2),
+                    mass: m.mass_kg,
+                    com: m.com_m,
                 }
             })
             .collect();
         Workspace {
             joints,
-            gravity: v3(&chain.gravity_m_s2),
+            gravity: gravity_m_s2,
             parent_from_body: vec![Transform::identity(); n],
             velocity: vec![Motion::zero(); n],
             acceleration: vec![Motion::zero(); n],
@@ -111,14 +166,14 @@ impl<T: RealField + Copy> Workspace<T> {
     }
 }
 
-impl<T: RealField + Copy> Joint<T> {
+impl<T: Number> Joint<T> {
     /// parent_from_body = placement ∘ joint(q): for a rotation (P (1 + sin q [a]× + (1 − cos q)
     /// [a]×²), p) by Rodrigues' formula, for a translation (P, p + q P a).
     #[inline]
     fn transform(&self, q: T) -> Transform<T> {
         match self.kind {
             JointKind::Rotation => {
-                let (s, c) = q.sin_cos();
+                let (s, c) = q.sin_and_cos();
                 Transform {
                     rotation: self.placement.rotation + self.placement_k * s + self.placement_k2 * (T::one() - c),
                     translation: self.placement.translation,
@@ -162,14 +217,14 @@ impl<T: RealField + Copy> Joint<T> {
     }
 }
 
-fn check_len<T: RealField + Copy>(ws: &Workspace<T>, name: &str, x: &[T]) {
+fn check_len<T: Number>(ws: &Workspace<T>, name: &str, x: &[T]) {
     assert_eq!(x.len(), ws.dof(), "{name}: expected {} values (one per module), got {}", ws.dof(), x.len());
 }
 
 /// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + g(q) by the recursive Newton–Euler algorithm
 /// (Featherstone 2008, ch. 5). `q` [rad | m], `qd`, `qdd` of length n. Result: `ws.tau`.
 /// Panics on length mismatch.
-pub fn rnea<'w, T: RealField + Copy>(ws: &'w mut Workspace<T>, q: &[T], qd: &[T], qdd: &[T]) -> &'w DVector<T> {
+pub fn rnea<'w, T: Number>(ws: &'w mut Workspace<T>, q: &[T], qd: &[T], qdd: &[T]) -> &'w DVector<T> {
     check_len(ws, "q", q);
     check_len(ws, "qd", qd);
     check_len(ws, "qdd", qdd);
@@ -204,7 +259,7 @@ pub fn rnea<'w, T: RealField + Copy>(ws: &'w mut Workspace<T>, q: &[T], qd: &[T]
 }
 
 /// g(q) = RNEA(q, 0, 0) [N | N·m]. Result: `ws.tau`.
-pub fn gravity<'w, T: RealField + Copy>(ws: &'w mut Workspace<T>, q: &[T]) -> &'w DVector<T> {
+pub fn gravity<'w, T: Number>(ws: &'w mut Workspace<T>, q: &[T]) -> &'w DVector<T> {
     check_len(ws, "q", q);
     let n = ws.dof();
     // RNEA with q̇ = q̈ = 0: a_i = X⁻¹ a_{i−1} from a₀ = (0, −g), f_i = I_i a_i, τ_i = Sᵀ F_i
@@ -226,7 +281,7 @@ pub fn gravity<'w, T: RealField + Copy>(ws: &'w mut Workspace<T>, q: &[T]) -> &'
 }
 
 /// b(q, q̇) = C(q, q̇) q̇ + g(q) = RNEA(q, q̇, 0). Result: `ws.tau`.
-pub fn bias<'w, T: RealField + Copy>(ws: &'w mut Workspace<T>, q: &[T], qd: &[T]) -> &'w DVector<T> {
+pub fn bias<'w, T: Number>(ws: &'w mut Workspace<T>, q: &[T], qd: &[T]) -> &'w DVector<T> {
     let zeros = std::mem::take(&mut ws.zeros);
     rnea(ws, q, qd, zeros.as_slice());
     ws.zeros = zeros;
@@ -235,7 +290,7 @@ pub fn bias<'w, T: RealField + Copy>(ws: &'w mut Workspace<T>, q: &[T], qd: &[T]
 
 /// The joint-space mass matrix M(q) by the composite-rigid-body algorithm (Featherstone 2008,
 /// ch. 6). Result: `ws.mass` (n × n, symmetric).
-pub fn crba<'w, T: RealField + Copy>(ws: &'w mut Workspace<T>, q: &[T]) -> &'w DMatrix<T> {
+pub fn crba<'w, T: Number>(ws: &'w mut Workspace<T>, q: &[T]) -> &'w DMatrix<T> {
     check_len(ws, "q", q);
     for i in 0..ws.dof() {
         ws.parent_from_body[i] = ws.joints[i].transform(q[i]);
@@ -244,7 +299,7 @@ pub fn crba<'w, T: RealField + Copy>(ws: &'w mut Workspace<T>, q: &[T]) -> &'w D
 }
 
 /// CRBA on the transforms already in `ws.parent_from_body` (left there by [`rnea`] or [`crba`]).
-fn crba_at_transforms<T: RealField + Copy>(ws: &mut Workspace<T>) -> &DMatrix<T> {
+fn crba_at_transforms<T: Number>(ws: &mut Workspace<T>) -> &DMatrix<T> {
     let n = ws.dof();
     for i in 0..n {
         ws.composite[i] = ws.joints[i].inertia;
@@ -269,7 +324,7 @@ fn crba_at_transforms<T: RealField + Copy>(ws: &mut Workspace<T>) -> &DMatrix<T>
 }
 
 /// RNEA's velocity pass alone: fills `ws.parent_from_body` and `ws.velocity` at (q, q̇).
-fn velocities<T: RealField + Copy>(ws: &mut Workspace<T>, q: &[T], qd: &[T]) {
+fn velocities<T: Number>(ws: &mut Workspace<T>, q: &[T], qd: &[T]) {
     let mut v_parent = Motion::zero();
     for i in 0..ws.dof() {
         let joint = &ws.joints[i];
@@ -282,7 +337,7 @@ fn velocities<T: RealField + Copy>(ws: &mut Workspace<T>, q: &[T], qd: &[T]) {
 }
 
 /// Kinetic energy ½ Σ v_iᵀ I_i v_i [J].
-pub fn kinetic_energy<T: RealField + Copy>(ws: &mut Workspace<T>, q: &[T], qd: &[T]) -> T {
+pub fn kinetic_energy<T: Number>(ws: &mut Workspace<T>, q: &[T], qd: &[T]) -> T {
     check_len(ws, "q", q);
     check_len(ws, "qd", qd);
     velocities(ws, q, qd);
@@ -290,12 +345,12 @@ pub fn kinetic_energy<T: RealField + Copy>(ws: &mut Workspace<T>, q: &[T], qd: &
         let v = &ws.velocity[i];
         e + v.dot(&ws.joints[i].inertia.times(v))
     });
-    energy * convert::<f64, T>(0.5)
+    energy * T::constant(0.5)
 }
 
 /// Potential energy −Σ m_i g · c_i (centres of mass in the world) [J]; zero with all q = 0 and
 /// the chain's base at the origin.
-pub fn potential_energy<T: RealField + Copy>(ws: &mut Workspace<T>, q: &[T]) -> T {
+pub fn potential_energy<T: Number>(ws: &mut Workspace<T>, q: &[T]) -> T {
     check_len(ws, "q", q);
     let mut world_from_body = Transform::identity();
     let mut energy = T::zero();
@@ -377,25 +432,30 @@ fn cholesky_solve_in_place(a: &mut DMatrix<f64>, b: &mut DVector<f64>) -> Result
 
 /// Scratch memory for [`coriolis_matrix`].
 #[derive(Debug, Clone)]
-pub struct CoriolisWorkspace {
-    ws: Workspace<f64>,
+pub struct CoriolisWorkspace<T: Number = f64> {
+    ws: Workspace<T>,
     /// I_i v_i of each body.
-    momentum: Vec<Force<f64>>,
+    momentum: Vec<Force<T>>,
     /// ∂v_i/∂q̇_j, ∂a_i/∂q̇_j for the current column j (index i).
-    dv: Vec<Motion<f64>>,
-    da: Vec<Motion<f64>>,
+    dv: Vec<Motion<T>>,
+    da: Vec<Motion<T>>,
     /// ∂F_i/∂q̇_j, the force transmitted through joint i.
-    df: Vec<Force<f64>>,
+    df: Vec<Force<T>>,
     /// C(q, q̇) (n × n) (filled by [`coriolis_matrix`]).
-    pub coriolis: DMatrix<f64>,
+    pub coriolis: DMatrix<T>,
 }
 
-impl CoriolisWorkspace {
+impl<T: Number> CoriolisWorkspace<T> {
     /// Buffers for `chain`.
-    pub fn new(chain: &Chain) -> CoriolisWorkspace {
-        let n = chain.dof();
+    pub fn new(chain: &Chain) -> CoriolisWorkspace<T> {
+        CoriolisWorkspace::around(Workspace::new(chain))
+    }
+
+    /// Buffers around the chain workspace `ws`.
+    pub fn around(ws: Workspace<T>) -> CoriolisWorkspace<T> {
+        let n = ws.dof();
         CoriolisWorkspace {
-            ws: Workspace::new(chain),
+            ws,
             momentum: vec![Force::zero(); n],
             dv: vec![Motion::zero(); n],
             da: vec![Motion::zero(); n],
@@ -415,7 +475,7 @@ impl CoriolisWorkspace {
 ///   ∂f_i = I_i ∂a_i + ∂v_i ×* I_i v_i + v_i ×* I_i ∂v_i,
 ///   ∂F_{i−1} = ∂f_{i−1} + X ∂F_i,   C_ij = ½ S_iᵀ ∂F_i.
 /// Both derivatives vanish for bodies before j (i < j). Gravity does not depend on q̇.
-pub fn coriolis_matrix<'w>(cw: &'w mut CoriolisWorkspace, q: &[f64], qd: &[f64]) -> &'w DMatrix<f64> {
+pub fn coriolis_matrix<'w, T: Number>(cw: &'w mut CoriolisWorkspace<T>, q: &[T], qd: &[T]) -> &'w DMatrix<T> {
     check_len(&cw.ws, "q", q);
     check_len(&cw.ws, "qd", qd);
     let n = cw.ws.dof();
@@ -444,7 +504,7 @@ pub fn coriolis_matrix<'w>(cw: &'w mut CoriolisWorkspace, q: &[f64], qd: &[f64])
             cw.df[i - 1] = if i > j { cw.df[i - 1] + carried } else { carried };
         }
         for i in 0..n {
-            cw.coriolis[(i, j)] = 0.5 * cw.ws.joints[i].project(&cw.df[i]);
+            cw.coriolis[(i, j)] = T::constant(0.5) * cw.ws.joints[i].project(&cw.df[i]);
         }
     }
     &cw.coriolis

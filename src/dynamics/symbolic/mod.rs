@@ -29,6 +29,7 @@ pub mod emit;
 pub mod expr;
 pub mod print;
 pub mod rational;
+pub mod trace;
 pub mod vehicle;
 
 pub use derive::{ChainEquations, Param, ParamKind, SymbolicError, Symbols, derive_chain};
