@@ -1,31 +1,28 @@
 //! `eom --emit`: the generated Python, Rust and C, run by their own toolchains, evaluate to what
 //! the numeric engine computes (CRBA, the Christoffel Coriolis matrix, the gravity vector) at
-//! pseudo-random states. A missing toolchain skips its language with a note on stderr.
+//! pseudo-random states, for every shipped chain. A missing toolchain skips its language with a
+//! note on stderr.
+//!
+//! The generated code is the engine's recursions traced, so this checks the tracer and the
+//! writers; that the recursions are the Lagrange equations is checked against the independently
+//! derived closed forms in tests/symbolic_chain.rs (and against AD and Pinocchio elsewhere).
 
 use std::path::Path;
 use std::process::Command;
 
 use modyn::dynamics::chain::{CoriolisWorkspace, Workspace, coriolis_matrix, crba, gravity};
-use modyn::dynamics::symbolic::{Language, derive_chain, emit};
+use modyn::dynamics::symbolic::{Language, chain_code, emit};
 use modyn::model::{Chain, JointKind, Model, load};
 use modyn::samples::SplitMix64;
 
-/// The generated code evaluates the same closed forms as `Expr::eval` (the same terms, summed in
-/// the same order, in f64), and those agree with the recursions to ~1e-15 relative
-/// (tests/symbolic_chain.rs); literals are printed round-trip exact. 1e-12 relative to the
-/// quantity's largest entry leaves the same margin as there while any wrong term is O(1) off.
+/// The generated code does the engine's arithmetic with the model's numbers folded in (or passed
+/// as parameters) and exact identities such as x · 1 = x applied, and its literals are printed
+/// round-trip exact, so it agrees with the engine to a few ulps; 1e-12 relative to the
+/// quantity's largest entry is far above that while any wrong term is O(1) off.
 const TOL: f64 = 1e-12;
 
-/// The chain models checked: every shipped chain but `six-module`, whose rotated placements make
-/// its closed forms thousands of terms long (seconds to derive in a debug build; its closed forms
-/// are checked against the engine in tests/symbolic_chain.rs). `r6` (a general 6-axis arm, 1.1 MB
-/// of Rust) is run through Python only: compiling it takes rustc and cc over ten seconds.
-const MODELS: [&str; 7] = ["pendulum", "planar-2link", "lift", "trttr", "trttr-demining", "trttrr", "r6"];
-
-/// The models whose generated Rust and C are compiled.
-fn compiled() -> Vec<Chain> {
-    chains().into_iter().filter(|c| c.name != "r6").collect()
-}
+/// Every shipped chain.
+const MODELS: [&str; 8] = ["pendulum", "planar-2link", "lift", "trttr", "trttr-demining", "trttrr", "r6", "six-module"];
 
 fn chains() -> Vec<Chain> {
     MODELS
@@ -119,12 +116,11 @@ fn generated_python_equals_the_numeric_engine() {
     }
     let dir = tempfile::tempdir().unwrap();
     for c in chains() {
-        let eq = derive_chain(&c).unwrap();
         for numeric_params in [false, true] {
             let module = format!("eom_{}_{numeric_params}", c.name.replace('-', "_"));
             std::fs::write(
                 dir.path().join(format!("{module}.py")),
-                emit(&eq.code(), Language::Python, numeric_params).unwrap(),
+                emit(&chain_code(&c, numeric_params).unwrap(), Language::Python).unwrap(),
             )
             .unwrap();
             let mut driver = format!("import {module} as e\n");
@@ -148,16 +144,15 @@ fn generated_rust_compiles_and_equals_the_numeric_engine() {
     }
     // one file, one module per model and variant, one rustc run
     let dir = tempfile::tempdir().unwrap();
-    let cs = compiled();
+    let cs = chains();
     let mut src = String::new();
     let mut main = String::from("fn main() {\n    let show = |x: &[f64]| for v in x { println!(\"{v:?}\"); };\n");
     for (k, c) in cs.iter().enumerate() {
-        let eq = derive_chain(c).unwrap();
         for numeric_params in [false, true] {
             let m = format!("m{k}_{numeric_params}");
             src.push_str(&format!(
                 "#[allow(dead_code)]\nmod {m} {{\n{}}}\n",
-                emit(&eq.code(), Language::Rust, numeric_params).unwrap()
+                emit(&chain_code(c, numeric_params).unwrap(), Language::Rust).unwrap()
             ));
             let p = if numeric_params { String::new() } else { format!(", &{m}::Params::default()") };
             for (q, qd) in states(c) {
@@ -194,11 +189,10 @@ fn generated_c_compiles_and_equals_the_numeric_engine() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
-    for c in compiled() {
-        let eq = derive_chain(&c).unwrap();
+    for c in chains() {
         let n = c.dof();
         for numeric_params in [false, true] {
-            let mut src = emit(&eq.code(), Language::C, numeric_params).unwrap();
+            let mut src = emit(&chain_code(&c, numeric_params).unwrap(), Language::C).unwrap();
             src.push_str(&format!(
                 "#include <stdio.h>\nstatic void show(const double *x, int k) {{ for (int i = 0; i < k; ++i) \
                  printf(\"%.17g\\n\", x[i]); }}\nint main(void) {{\n    double m[{n}][{n}], c[{n}][{n}], g[{n}];\n"
@@ -232,7 +226,7 @@ fn generated_matlab_has_the_three_functions_and_one_based_indices() {
     // no MATLAB or Octave here to run it: check its shape
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/planar-2link.toml");
     let Model::Chain(c) = load(&path).unwrap().0 else { panic!() };
-    let text = emit(&derive_chain(&c).unwrap().code(), Language::Matlab, false).unwrap();
+    let text = emit(&chain_code(&c, false).unwrap(), Language::Matlab).unwrap();
     assert!(text.starts_with("function [M, C, G] = planar_2link_eom(q, qd, p)\n"), "{text}");
     for f in
         ["function out = mass_matrix(q, p)", "function out = coriolis_matrix(q, qd, p)", "function out = gravity(q, p)"]
@@ -260,4 +254,24 @@ fn cli_emits_python_with_numeric_params() {
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(1));
+}
+
+#[test]
+fn generated_code_grows_like_the_recursions_not_like_the_closed_forms() {
+    // serial_chain uses rotated frames, full inertia tensors and all three axes: the case whose
+    // expanded closed forms explode (the six-module chain's were 297 MB of Rust). Traced, C is
+    // the costliest function at O(n²) spatial operations, so doubling n should about quadruple
+    // the text, never more than 5×.
+    let bytes = |n: usize| {
+        let chain = modyn::samples::serial_chain(n);
+        [false, true].map(|numeric| emit(&chain_code(&chain, numeric).unwrap(), Language::Rust).unwrap().len())
+    };
+    let (b8, b16) = (bytes(8), bytes(16));
+    for k in 0..2 {
+        let growth = b16[k] as f64 / b8[k] as f64;
+        assert!((2.0..5.0).contains(&growth), "numeric {}: {} → {} bytes ({growth:.2}×)", k == 1, b8[k], b16[k]);
+    }
+    let six = chains().into_iter().find(|c| c.name == "six-module").unwrap();
+    let text = emit(&chain_code(&six, false).unwrap(), Language::Rust).unwrap();
+    assert!(text.len() < 100_000, "six-module: {} bytes", text.len());
 }

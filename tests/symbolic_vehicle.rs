@@ -117,7 +117,7 @@ fn papers_wheel_term_gives_the_simulate_m_closed_forms_exactly() {
 #[test]
 fn emitted_python_is_in_the_reduced_coordinates() {
     let eq = derive_vehicle(&builtin::articulated_inspection()).unwrap();
-    let text = emit(&eq.code(), Language::Python, true).unwrap();
+    let text = emit(&eq.code(true), Language::Python).unwrap();
     for f in ["def mass_matrix(q):", "def coriolis_matrix(q, qd):", "def gravity(q):"] {
         assert!(text.contains(f), "{f}\n{text}");
     }
@@ -181,7 +181,7 @@ fn emitted_rust_and_c_compile_and_equal_the_numeric_route() {
         "#[allow(dead_code)]\nmod eom {{\n{}}}\nfn main() {{\n    let p = eom::Params::default();\n    for x in \
          eom::mass_matrix(&{q}, &p).as_flattened().iter().chain(eom::coriolis_matrix(&{q}, &{qd}, \
          &p).as_flattened()).chain(&eom::gravity(&{q}, &p)) {{ println!(\"{{x:?}}\"); }}\n}}\n",
-        emit(&eq.code(), Language::Rust, false).unwrap()
+        emit(&eq.code(false), Language::Rust).unwrap()
     );
     std::fs::write(dir.path().join("v.rs"), rust).unwrap();
     let exe = dir.path().join("v_rs");
@@ -197,7 +197,7 @@ fn emitted_rust_and_c_compile_and_equal_the_numeric_route() {
          g[2];\n    mass_matrix(q, m); coriolis_matrix(q, qd, c); gravity(q, g);\n    for (int i = 0; i < 4; ++i) \
          printf(\"%.17g\\n\", m[i / 2][i % 2]);\n    for (int i = 0; i < 4; ++i) printf(\"%.17g\\n\", c[i / 2][i % \
          2]);\n    printf(\"%.17g\\n%.17g\\n\", g[0], g[1]);\n    return 0;\n}}\n",
-        emit(&eq.code(), Language::C, true).unwrap()
+        emit(&eq.code(true), Language::C).unwrap()
     );
     std::fs::write(dir.path().join("v.c"), c).unwrap();
     let exe = dir.path().join("v_c");

@@ -81,7 +81,8 @@ pub fn run_symbolic(
     }
 }
 
-/// `eom --emit LANG`: code evaluating the closed forms of M, C and g.
+/// `eom --emit LANG`: code evaluating M, C and g (a chain's recursions traced, the vehicle's
+/// closed forms).
 pub fn run_emit(
     model_path: &Path,
     format: TextOrJson,
@@ -99,13 +100,13 @@ pub fn run_emit(
     };
     let text = match super::load_model(model_path)? {
         Model::Chain(chain) => {
-            let eq = symbolic::derive_chain(&chain)
-                .with_context(|| format!("deriving the equations of `{}`", chain.name))?;
-            symbolic::emit(&eq.code(), lang, numeric_params)
+            let code = symbolic::chain_code(&chain, numeric_params)
+                .with_context(|| format!("tracing the equations of `{}`", chain.name))?;
+            symbolic::emit(&code, lang)
         }
         Model::Vehicle(v) => {
             let eq = symbolic::derive_vehicle(&v).with_context(|| format!("deriving the equations of `{}`", v.name))?;
-            symbolic::emit(&eq.code(), lang, numeric_params)
+            symbolic::emit(&eq.code(numeric_params), lang)
         }
     }
     .map_err(|e| UserError(e.to_string()))?;

@@ -219,9 +219,38 @@ fn latex_name(name: &str) -> String {
     format!("\\mathrm{{{}}}", name.replace('_', "\\_"))
 }
 
-/// Derives T, V, M, C, g and the Lagrange equations of `chain` in closed form.
-pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
-    let n = chain.dof();
+/// One module's numbers as expressions: each an exact 0 or ±1, or a named parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModuleSymbols {
+    /// Rotation or translation.
+    pub kind: JointKind,
+    /// m.
+    pub mass: Expr,
+    /// The centre of mass in the module's frame.
+    pub com: [Expr; 3],
+    /// The frame origin in the previous frame.
+    pub placement: [Expr; 3],
+    /// The inertia tensor about the centre of mass (symmetric).
+    pub inertia: [[Expr; 3]; 3],
+    /// The joint axis.
+    pub axis: [Expr; 3],
+    /// The placement rotation P.
+    pub placement_rotation: [[Expr; 3]; 3],
+}
+
+/// A chain's numbers as parameters: the table, each module's symbols and gravity.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChainSymbols {
+    /// Parameters and coordinates.
+    pub symbols: Symbols,
+    /// The modules, base first.
+    pub modules: Vec<ModuleSymbols>,
+    /// The gravity vector.
+    pub gravity: [Expr; 3],
+}
+
+/// Names every number of `chain` (`m_v1`, `l_v2_y`, `I_q1_zz`, `g`, …); 0 and ±1 stay numbers.
+pub fn chain_symbols(chain: &Chain) -> Result<ChainSymbols, SymbolicError> {
     let mut t = Table { params: Vec::new() };
     for m in &chain.modules {
         let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
@@ -248,15 +277,8 @@ pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
     } else {
         std::array::from_fn(|j| t.length(gv[j], format!("g_{}", AXES[j]), format!("g_{}", AXES[j]), ParamKind::Gravity))
     };
-
-    let mut omega = zero3(); // ω_{i−1} in frame i − 1
-    let mut vel = zero3(); // v_{i−1}, velocity of frame i − 1's origin, in frame i − 1
-    let mut gamma = gravity; // γ_{i−1}: gravity in frame i − 1
-    let mut height = Expr::zero(); // h_{i−1} = g · o_{i−1}
-    let mut kinetic = Expr::zero();
-    let mut potential = Expr::zero();
-    let half = Rational::new(1, 2);
-    for (i, m) in chain.modules.iter().enumerate() {
+    let mut modules = Vec::with_capacity(chain.dof());
+    for m in &chain.modules {
         let name = &m.name;
         let ln = latex_name(name);
         let mass = t.push(format!("m_{name}"), format!("m_{{{ln}}}"), ParamKind::Mass, m.body.mass_kg);
@@ -268,7 +290,7 @@ pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
                 ParamKind::CentreOfMass,
             )
         });
-        let place: V3 = std::array::from_fn(|k| {
+        let placement: V3 = std::array::from_fn(|k| {
             t.length(
                 m.placement_m[k],
                 format!("l_{name}_{}", AXES[k]),
@@ -286,7 +308,7 @@ pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
             )
         });
         let p = m.placement_rotation.matrix();
-        let placement: M3 = std::array::from_fn(|r| {
+        let placement_rotation: M3 = std::array::from_fn(|r| {
             std::array::from_fn(|c| {
                 t.constant(
                     p[(r, c)],
@@ -296,11 +318,42 @@ pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
                 )
             })
         });
+        modules.push(ModuleSymbols { kind: m.kind, mass, com, placement, inertia, axis, placement_rotation });
+    }
+    let mut names: Vec<&str> = t.params.iter().map(|p| p.name.as_str()).collect();
+    names.sort_unstable();
+    if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
+        return Err(SymbolicError::DuplicateName(w[0].to_string()));
+    }
+    Ok(ChainSymbols {
+        symbols: Symbols {
+            params: t.params,
+            coordinates: chain.modules.iter().map(|m| m.name.clone()).collect(),
+            kinds: chain.modules.iter().map(|m| m.kind).collect(),
+        },
+        modules,
+        gravity,
+    })
+}
+
+/// Derives T, V, M, C, g and the Lagrange equations of `chain` in closed form.
+pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
+    let n = chain.dof();
+    let ChainSymbols { symbols, modules, gravity } = chain_symbols(chain)?;
+    let mut omega = zero3(); // ω_{i−1} in frame i − 1
+    let mut vel = zero3(); // v_{i−1}, velocity of frame i − 1's origin, in frame i − 1
+    let mut gamma = gravity; // γ_{i−1}: gravity in frame i − 1
+    let mut height = Expr::zero(); // h_{i−1} = g · o_{i−1}
+    let mut kinetic = Expr::zero();
+    let mut potential = Expr::zero();
+    let half = Rational::new(1, 2);
+    for (i, m) in modules.iter().enumerate() {
+        let ModuleSymbols { mass, com, placement: place, inertia, axis, placement_rotation: placement, .. } = m;
         let qd = Expr::var(Var::qd(i));
         // R_i and r_i
         let (rot, origin) = match m.kind {
             JointKind::Rotation => {
-                let k = skew(&axis);
+                let k = skew(axis);
                 let k2 = mat_mul(&k, &k);
                 let (s, c) = (Expr::var(Var::sin(i)), Expr::var(Var::cos(i)));
                 let one_minus_c = Expr::int(1).sub(&c);
@@ -310,16 +363,16 @@ pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
                         id.add(&k[r][col].mul(&s)).add(&k2[r][col].mul(&one_minus_c))
                     })
                 });
-                (mat_mul(&placement, &local), place.clone())
+                (mat_mul(placement, &local), place.clone())
             }
             JointKind::Translation => {
                 let q = Expr::var(Var::q(i));
-                let along = times(&placement, &axis);
-                (placement.clone(), add3(&place, &scale3(&along, &q)))
+                let along = times(placement, axis);
+                (placement.clone(), add3(place, &scale3(&along, &q)))
             }
         };
         // ω_i = R_iᵀ ω_{i−1} (+ a q̇),  v_i = R_iᵀ (v_{i−1} + ω_{i−1} × r_i) (+ a q̇)
-        let joint_rate = scale3(&axis, &qd);
+        let joint_rate = scale3(axis, &qd);
         let mut w = transpose_times(&rot, &omega);
         let mut v = transpose_times(&rot, &add3(&vel, &cross(&omega, &origin)));
         match m.kind {
@@ -330,10 +383,10 @@ pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
         height = height.add(&dot(&gamma, &origin));
         gamma = transpose_times(&rot, &gamma);
         // T_i = ½ (m v_c · v_c + ω · I ω),  V_i = −m (h_i + γ_i · c)
-        let vc = add3(&v, &cross(&w, &com));
-        let body_t = mass.mul(&dot(&vc, &vc)).add(&dot(&w, &times(&inertia, &w)));
+        let vc = add3(&v, &cross(&w, com));
+        let body_t = mass.mul(&dot(&vc, &vc)).add(&dot(&w, &times(inertia, &w)));
         kinetic = kinetic.add(&body_t.scale(half));
-        potential = potential.sub(&mass.mul(&height.add(&dot(&gamma, &com))));
+        potential = potential.sub(&mass.mul(&height.add(&dot(&gamma, com))));
         omega = w;
         vel = v;
     }
@@ -350,22 +403,13 @@ pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
         })
         .collect();
 
-    let mut names: Vec<&str> = t.params.iter().map(|p| p.name.as_str()).collect();
-    names.sort_unstable();
-    if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
-        return Err(SymbolicError::DuplicateName(w[0].to_string()));
-    }
     let all = [&kinetic, &potential].into_iter().chain(mass.iter().flatten()).chain(coriolis.iter().flatten());
     if all.chain(&tau).any(Expr::overflowed) {
         return Err(SymbolicError::Overflow(chain.name.clone()));
     }
     Ok(ChainEquations {
         model: chain.name.clone(),
-        symbols: Symbols {
-            params: t.params,
-            coordinates: chain.modules.iter().map(|m| m.name.clone()).collect(),
-            kinds: chain.modules.iter().map(|m| m.kind).collect(),
-        },
+        symbols,
         kinetic_energy: kinetic,
         potential_energy: potential,
         mass,
@@ -433,18 +477,6 @@ fn symmetric_inertia(t: &mut Table, name: &str, ln: &str, inertia: &Matrix3<f64>
 }
 
 impl ChainEquations {
-    /// M, C and g for code generation ([`super::emit()`]).
-    pub fn code(&self) -> super::emit::EomCode<'_> {
-        super::emit::EomCode {
-            model: &self.model,
-            equation: "M(q) qdd + C(q, qd) qd + g(q) = tau (tau in N or N*m)",
-            symbols: &self.symbols,
-            mass: super::emit::Entries::matrix(self.mass.clone()),
-            coriolis: super::emit::Entries::matrix(self.coriolis.clone()),
-            gravity: super::emit::Entries::vector(self.gravity.clone()),
-        }
-    }
-
     /// Number of coordinates.
     pub fn dof(&self) -> usize {
         self.tau.len()

@@ -1,25 +1,36 @@
-//! Code generation: functions evaluating M(q), C(q, q̇) and g(q) from the closed forms, in Rust,
-//! C, Python or MATLAB — what seed 001's appendix does with `matlabFunction`, without the
-//! per-call symbolic overhead.
+//! Code generation: functions evaluating M(q), C(q, q̇) and g(q) in Rust, C, Python or MATLAB —
+//! what seed 001's appendix does with `matlabFunction`, without the per-call symbolic overhead.
 //!
-//! One walk over the expressions (`Emitter`) writes every language; a [`Language`] only says
-//! how a variable, a sine, a local, a function header and a returned matrix are spelled. The sines
-//! and cosines a function needs are computed once at its top (`sin_q1 = sin(q[1])`), the rest is
-//! plain arithmetic: sums of coefficient × product, powers written out as products. An entry with
-//! a denominator (the vehicle's reduced forms, [`Entries::denominator`]) is `(numerator) * inv`
-//! with `inv = 1 / denominator` computed once.
+//! The functions are written from a straight-line [`Program`] ([`super::trace`]):
+//! - for a chain ([`chain_code`]), the numeric engine's own recursions — CRBA for M, the
+//!   Coriolis recursion for C, RNEA at rest for g — traced once for the model, so the code grows
+//!   like their operation count (O(n²) for C) however the frames are rotated, where the
+//!   expanded closed forms grow combinatorially (310 MB of C for the six-module chain);
+//! - for the vehicle ([`super::VehicleEquations::code`]), its closed forms M̄ = N / den and
+//!   C̄ = H / den', products of the same factors shared.
+//!
+//! One walk over the program writes every language; a [`Language`] only says how a variable, a
+//! sine, a local, a function header and a returned matrix are spelled. The sines and cosines a
+//! function needs are computed once at its top (`sin_q1 = sin(q[1])`); every node used more than
+//! once (and any long one) becomes a local `tK`, the rest is written inline.
 //!
 //! Coordinates are indexed in the order the model lists them (the order `modyn eom --format json`
 //! prints as `coordinates`, or `reduced_coordinates` for the vehicle). Without numeric parameters
 //! the model's parameters are arguments — Python keyword arguments, a `Params` struct in Rust and
-//! C, a struct `p` in MATLAB — defaulting to the model's values; with them, the values are
-//! substituted and the functions take only the state.
+//! C, a struct `p` in MATLAB — defaulting to the model's values; with them, the values are folded
+//! in and the functions take only the state.
 
 use std::fmt::Write;
 
-use super::derive::Symbols;
-use super::expr::{Expr, Poly, Var, VarKind};
-use crate::model::JointKind;
+use nalgebra::{Matrix3, Vector3};
+use num_traits::Zero;
+
+use super::derive::{ChainSymbols, SymbolicError, Symbols, chain_symbols};
+use super::expr::{Expr, Var, VarKind};
+use super::trace::{Node, Program, Sym, record};
+use crate::dynamics::chain::{CoriolisWorkspace, ModuleConstants, Workspace, coriolis_matrix, crba, gravity};
+use crate::model::{Chain, JointKind};
+use crate::spatial::Number;
 
 /// Target language.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -34,45 +45,91 @@ pub enum Language {
     Matlab,
 }
 
-/// The entries of one generated function: a matrix or a vector of polynomials, each divided by
-/// `denominator` when there is one.
+/// The results of one generated function: a matrix, or a vector (one entry per row).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Entries {
-    /// Rows of numerators (a vector is one entry per row, `vector` set).
-    pub rows: Vec<Vec<Expr>>,
+    /// Rows of program nodes.
+    pub rows: Vec<Vec<Sym>>,
     /// Whether the result is a vector (the rows' single entries).
     pub vector: bool,
-    /// The common denominator of every entry (none: 1).
-    pub denominator: Option<Expr>,
 }
 
-impl Entries {
-    /// A matrix with no denominator.
-    pub fn matrix(rows: Vec<Vec<Expr>>) -> Entries {
-        Entries { rows, vector: false, denominator: None }
-    }
-
-    /// A vector with no denominator.
-    pub fn vector(entries: Vec<Expr>) -> Entries {
-        Entries { rows: entries.into_iter().map(|e| vec![e]).collect(), vector: true, denominator: None }
-    }
-}
-
-/// What to generate code for: the model, its symbols and the three functions' entries.
-#[derive(Debug, Clone, PartialEq)]
-pub struct EomCode<'a> {
+/// What to generate code for: the model, its symbols, the program and the three functions'
+/// results in it.
+#[derive(Debug, Clone)]
+pub struct EomCode {
     /// Model name (for the header comment and MATLAB's function name).
-    pub model: &'a str,
+    pub model: String,
     /// The equations the functions belong to, for the header comment.
     pub equation: &'static str,
     /// Parameters and coordinates.
-    pub symbols: &'a Symbols,
+    pub symbols: Symbols,
+    /// Whether the model's parameter values are folded in (else they are inputs).
+    pub numeric: bool,
+    /// Every function's arithmetic.
+    pub program: Program,
     /// M(q).
     pub mass: Entries,
     /// C(q, q̇).
     pub coriolis: Entries,
     /// g(q).
     pub gravity: Entries,
+}
+
+/// `e` as a program node: its terms summed in order, each the product of its factors times its
+/// coefficient; a parameter is its value in `values` when that is given, else an input.
+pub fn sym_of(e: &Expr, values: Option<&[Option<f64>]>) -> Sym {
+    let none = vec![None; e.params().iter().max().map_or(0, |&k| k + 1)];
+    let poly = e.substitute(values.unwrap_or(&none));
+    poly.terms().iter().fold(Sym::zero(), |sum, (m, c)| {
+        let product =
+            m.factors().iter().fold(Sym::constant(1.0), |p, &(v, power)| (0..power).fold(p, |p, _| p * Sym::input(v)));
+        sum + product * Sym::constant(*c)
+    })
+}
+
+/// M, C and g of `chain` as the engine's recursions traced ([`super::trace`]); with `numeric`
+/// the model's values are folded in.
+pub fn chain_code(chain: &Chain, numeric: bool) -> Result<EomCode, SymbolicError> {
+    let ChainSymbols { symbols, modules, gravity: g } = chain_symbols(chain)?;
+    let values = symbols.values();
+    let n = chain.dof();
+    let ((mass, coriolis, gravity_vector), program) = record(|| {
+        let sym = |e: &Expr| sym_of(e, numeric.then_some(values.as_slice()));
+        let v3 = |v: &[Expr; 3]| Vector3::from_fn(|k, _| sym(&v[k]));
+        let m3 = |m: &[[Expr; 3]; 3]| Matrix3::from_fn(|r, c| sym(&m[r][c]));
+        let constants: Vec<ModuleConstants<Sym>> = modules
+            .iter()
+            .map(|m| ModuleConstants {
+                kind: m.kind,
+                axis: v3(&m.axis),
+                placement_rotation: m3(&m.placement_rotation),
+                placement_m: v3(&m.placement),
+                mass_kg: sym(&m.mass),
+                com_m: v3(&m.com),
+                inertia_kg_m2: m3(&m.inertia),
+            })
+            .collect();
+        let mut ws = Workspace::from_constants(&constants, v3(&g));
+        let q: Vec<Sym> = (0..n).map(|i| Sym::input(Var::q(i))).collect();
+        let qd: Vec<Sym> = (0..n).map(|i| Sym::input(Var::qd(i))).collect();
+        let rows = |m: &nalgebra::DMatrix<Sym>| (0..n).map(|i| (0..n).map(|j| m[(i, j)]).collect()).collect();
+        let mass: Vec<Vec<Sym>> = rows(crba(&mut ws, &q));
+        let gravity_vector: Vec<Vec<Sym>> = gravity(&mut ws, &q).iter().map(|&x| vec![x]).collect();
+        let mut cw = CoriolisWorkspace::around(ws);
+        let coriolis: Vec<Vec<Sym>> = rows(coriolis_matrix(&mut cw, &q, &qd));
+        (mass, coriolis, gravity_vector)
+    });
+    Ok(EomCode {
+        model: chain.name.clone(),
+        equation: "M(q) qdd + C(q, qd) qd + g(q) = tau (tau in N or N*m)",
+        symbols,
+        numeric,
+        program,
+        mass: Entries { rows: mass, vector: false },
+        coriolis: Entries { rows: coriolis, vector: false },
+        gravity: Entries { rows: gravity_vector, vector: true },
+    })
 }
 
 /// A parameter name that is not an identifier in the target language.
@@ -89,10 +146,43 @@ struct Function<'e> {
     entries: &'e Entries,
 }
 
+/// How tightly a piece of generated text binds, for parentheses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Binding {
+    /// a + b, a − b, −a, a negative literal.
+    Sum,
+    /// a · b, 1 / a.
+    Product,
+    /// A name, a literal, a call.
+    Atom,
+}
+
+/// A node written out: its text and how tightly it binds.
+#[derive(Debug, Clone)]
+struct Text {
+    text: String,
+    binding: Binding,
+}
+
+impl Text {
+    fn atom(text: String) -> Text {
+        Text { text, binding: Binding::Atom }
+    }
+
+    /// The text as an operand that must bind at least as tightly as `at_least`.
+    fn operand(&self, at_least: Binding) -> String {
+        if self.binding >= at_least { self.text.clone() } else { format!("({})", self.text) }
+    }
+}
+
+/// A node written inline longer than this becomes a local, to keep lines readable.
+const INLINE_LIMIT: usize = 72;
+
 /// The shared walk; the language decides the spelling.
 struct Emitter<'a> {
     lang: Language,
     symbols: &'a Symbols,
+    program: &'a Program,
     numeric: bool,
     n: usize,
 }
@@ -112,12 +202,13 @@ impl Emitter<'_> {
         }
     }
 
-    fn trig(&self, f: &str, i: usize) -> String {
-        let q = self.q(i);
+    /// `f(x)` for a math function f of the language.
+    fn call(&self, f: &str, x: &str) -> String {
         match self.lang {
-            Language::Rust => format!("{q}.{f}()"),
-            Language::Python => format!("math.{f}({q})"),
-            Language::C | Language::Matlab => format!("{f}({q})"),
+            Language::Rust if x.contains(' ') => format!("({x}).{f}()"),
+            Language::Rust => format!("{x}.{f}()"),
+            Language::Python => format!("math.{f}({x})"),
+            Language::C | Language::Matlab => format!("{f}({x})"),
         }
     }
 
@@ -143,41 +234,6 @@ impl Emitter<'_> {
         }
     }
 
-    /// A polynomial as plain arithmetic: `2.0*p.m*sin_q1*sin_q1 - p.g`.
-    fn poly(&self, p: &Poly<f64>) -> String {
-        let mut out = String::new();
-        for (k, (m, c)) in p.terms().iter().enumerate() {
-            let mut factors: Vec<String> = Vec::new();
-            if c.abs() != 1.0 || m.factors().is_empty() {
-                factors.push(literal(c.abs()));
-            }
-            for &(v, e) in m.factors() {
-                let name = self.var(v);
-                factors.extend(std::iter::repeat_n(name, e as usize));
-            }
-            let body = factors.join("*");
-            match (k, *c < 0.0) {
-                (0, false) => out.push_str(&body),
-                (0, true) => {
-                    out.push('-');
-                    out.push_str(&body);
-                }
-                (_, false) => write!(out, " + {body}").unwrap_or(()),
-                (_, true) => write!(out, " - {body}").unwrap_or(()),
-            }
-        }
-        if out.is_empty() { literal(0.0) } else { out }
-    }
-
-    /// The expression with the model's values substituted, or with every parameter kept.
-    fn prepare(&self, e: &Expr) -> Poly<f64> {
-        if self.numeric {
-            e.substitute(&self.symbols.values())
-        } else {
-            e.substitute(&vec![None; self.symbols.params.len()])
-        }
-    }
-
     fn local(&self, name: &str, value: &str) -> String {
         match self.lang {
             Language::Rust => format!("    let {name} = {value};\n"),
@@ -187,15 +243,31 @@ impl Emitter<'_> {
         }
     }
 
-    /// The parameters some entry uses, in table order.
-    fn used_params(&self, all: &[&Entries]) -> Vec<usize> {
-        let mut out: Vec<usize> = all
-            .iter()
-            .flat_map(|e| e.rows.iter().flatten().chain(e.denominator.as_ref()))
-            .flat_map(Expr::params)
+    /// The nodes the results of `functions` depend on, by index, with their number of uses
+    /// (by other such nodes and by the results).
+    fn uses(&self, functions: &[&Entries]) -> Vec<u32> {
+        let mut uses = vec![0u32; self.program.len()];
+        let mut stack: Vec<Sym> = functions.iter().flat_map(|e| e.rows.iter().flatten().copied()).collect();
+        while let Some(s) = stack.pop() {
+            uses[s.index()] += 1;
+            if uses[s.index()] == 1 {
+                stack.extend(self.program.node(s).operands());
+            }
+        }
+        uses
+    }
+
+    /// The parameters some function uses, in table order.
+    fn used_params(&self, functions: &[&Entries]) -> Vec<usize> {
+        let uses = self.uses(functions);
+        let mut out: Vec<usize> = (0..self.program.len())
+            .filter(|&k| uses[k] > 0)
+            .filter_map(|k| match self.program.node(Sym::from_index(k)) {
+                Node::Input(v) if v.kind == VarKind::Param => Some(v.index as usize),
+                _ => None,
+            })
             .collect();
         out.sort_unstable();
-        out.dedup();
         out
     }
 
@@ -239,46 +311,67 @@ impl Emitter<'_> {
         }
     }
 
-    /// The body: sines, the denominator, the entries.
+    /// The text of one node from its operands' texts.
+    fn node_text(&self, node: Node, text: &[Option<Text>]) -> Text {
+        let t = |s: Sym| text[s.index()].as_ref().expect("operands come before their node");
+        match node {
+            Node::Const(_) => {
+                let x = node.constant().unwrap_or(0.0);
+                let binding = if x < 0.0 { Binding::Sum } else { Binding::Atom };
+                Text { text: literal(x), binding }
+            }
+            Node::Input(v) => Text::atom(self.var(v)),
+            Node::Add(a, b) => Text {
+                text: format!("{} + {}", t(a).operand(Binding::Sum), t(b).operand(Binding::Product)),
+                binding: Binding::Sum,
+            },
+            Node::Sub(a, b) => Text {
+                text: format!("{} - {}", t(a).operand(Binding::Sum), t(b).operand(Binding::Product)),
+                binding: Binding::Sum,
+            },
+            Node::Mul(a, b) => Text {
+                text: format!("{}*{}", t(a).operand(Binding::Product), t(b).operand(Binding::Atom)),
+                binding: Binding::Product,
+            },
+            Node::Neg(a) => Text { text: format!("-{}", t(a).operand(Binding::Product)), binding: Binding::Sum },
+            Node::Recip(a) => {
+                Text { text: format!("{} / {}", literal(1.0), t(a).operand(Binding::Atom)), binding: Binding::Product }
+            }
+            Node::Sin(a) => Text::atom(self.call("sin", &t(a).text)),
+            Node::Cos(a) => Text::atom(self.call("cos", &t(a).text)),
+        }
+    }
+
+    /// The body: sines and cosines, the locals, the results.
     fn body(&self, f: &Function) -> String {
         let mut out = String::new();
-        let numerators: Vec<Vec<Poly<f64>>> =
-            f.entries.rows.iter().map(|row| row.iter().map(|e| self.prepare(e)).collect()).collect();
-        let denominator = f.entries.denominator.as_ref().map(|d| self.prepare(d));
+        let uses = self.uses(&[f.entries]);
         // the sines and cosines, once each
-        let mut trig: Vec<Var> = numerators
-            .iter()
-            .flatten()
-            .chain(denominator.as_ref())
-            .flat_map(|p| p.terms().iter().flat_map(|(m, _)| m.factors().iter().map(|(v, _)| *v)))
-            .filter(|v| matches!(v.kind, VarKind::Sin | VarKind::Cos))
-            .collect();
-        trig.sort_unstable();
-        trig.dedup();
-        for v in trig {
-            let f = if v.kind == VarKind::Sin { "sin" } else { "cos" };
-            out.push_str(&self.local(&self.var(v), &self.trig(f, v.index as usize)));
-        }
-        if let Some(d) = &denominator {
-            out.push_str(&self.local("inv", &format!("{} / ({})", literal(1.0), self.poly(d))));
-        }
-        let entry = |p: &Poly<f64>| match (&denominator, p.is_zero()) {
-            (Some(_), false) => format!("({}) * inv", self.poly(p)),
-            _ => self.poly(p),
-        };
-        let mut cells: Vec<Vec<String>> = numerators.iter().map(|row| row.iter().map(&entry).collect()).collect();
-        // a symmetric pair (M, and C where it happens to be) is computed once, as a local
-        if !f.entries.vector {
-            for i in 0..cells.len() {
-                for j in i + 1..cells[i].len().min(cells.len()) {
-                    if cells[i][j] == cells[j][i] && !numerators[i][j].is_zero() {
-                        let name = format!("e{i}_{j}");
-                        out.push_str(&self.local(&name, &cells[i][j]));
-                        (cells[i][j], cells[j][i]) = (name.clone(), name);
-                    }
-                }
+        for k in (0..self.program.len()).filter(|&k| uses[k] > 0) {
+            if let Node::Input(v) = self.program.node(Sym::from_index(k))
+                && matches!(v.kind, VarKind::Sin | VarKind::Cos)
+            {
+                let name = if v.kind == VarKind::Sin { "sin" } else { "cos" };
+                out.push_str(&self.local(&self.var(v), &self.call(name, &self.q(v.index as usize))));
             }
         }
+        let mut text: Vec<Option<Text>> = vec![None; self.program.len()];
+        let mut locals = 0usize;
+        for k in (0..self.program.len()).filter(|&k| uses[k] > 0) {
+            let node = self.program.node(Sym::from_index(k));
+            let written = self.node_text(node, &text);
+            let compound = !matches!(node, Node::Const(_) | Node::Input(_));
+            text[k] = Some(if compound && (uses[k] > 1 || written.text.len() > INLINE_LIMIT) {
+                let name = format!("t{locals}");
+                locals += 1;
+                out.push_str(&self.local(&name, &written.text));
+                Text::atom(name)
+            } else {
+                written
+            });
+        }
+        let cell = |s: &Sym| text[s.index()].as_ref().map_or_else(|| literal(0.0), |t| t.text.clone());
+        let cells: Vec<Vec<String>> = f.entries.rows.iter().map(|row| row.iter().map(cell).collect()).collect();
         let join_row = |row: &[String], sep: &str| row.join(sep);
         match self.lang {
             Language::Rust => {
@@ -390,7 +483,7 @@ impl Emitter<'_> {
                 out.push_str("\n\"\"\"\n\nimport math\n");
             }
             Language::Matlab => {
-                let name = matlab_name(code.model);
+                let name = matlab_name(&code.model);
                 let p = if self.numeric { "" } else { ", p" };
                 let _ = writeln!(out, "function [M, C, G] = {name}(q, qd{p})");
                 for l in &lines {
@@ -432,24 +525,29 @@ fn literal(x: f64) -> String {
     format!("{x:?}")
 }
 
+/// `tK`, the name of a generated local.
+fn is_local_name(name: &str) -> bool {
+    name.strip_prefix('t').is_some_and(|k| !k.is_empty() && k.chars().all(|c| c.is_ascii_digit()))
+}
+
 /// Words no parameter may be called in any of the targets.
 const RESERVED: [&str; 12] = ["q", "qd", "p", "out", "inv", "math", "M", "C", "G", "double", "const", "struct"];
 
-/// The source text of `mass_matrix`, `coriolis_matrix` and `gravity` for `code` in `lang`; with
-/// `numeric` the model's parameter values are substituted.
-pub fn emit(code: &EomCode, lang: Language, numeric: bool) -> Result<String, BadName> {
-    let s = code.symbols;
+/// The source text of `mass_matrix`, `coriolis_matrix` and `gravity` for `code` in `lang`.
+pub fn emit(code: &EomCode, lang: Language) -> Result<String, BadName> {
+    let s = &code.symbols;
     for p in &s.params {
         let ok = p.name.starts_with(|c: char| c.is_ascii_alphabetic())
             && p.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
             && !RESERVED.contains(&p.name.as_str())
             && !p.name.starts_with("sin_q")
-            && !p.name.starts_with("cos_q");
+            && !p.name.starts_with("cos_q")
+            && !is_local_name(&p.name);
         if !ok {
             return Err(BadName(p.name.clone()));
         }
     }
-    let e = Emitter { lang, symbols: s, numeric, n: s.coordinates.len() };
+    let e = Emitter { lang, symbols: s, program: &code.program, numeric: code.numeric, n: s.coordinates.len() };
     let functions = [
         Function { name: "mass_matrix", what: "M(q), the mass matrix [SI].", rates: false, entries: &code.mass },
         Function {

@@ -33,6 +33,11 @@ impl Sym {
         self.0 as usize
     }
 
+    /// The node at `index` of the program (for walking it; an index past the end names nothing).
+    pub fn from_index(index: usize) -> Sym {
+        Sym(u32::try_from(index).unwrap_or(u32::MAX))
+    }
+
     /// An input of the program: a parameter, a coordinate, its sine or cosine, or a rate.
     pub fn input(v: Var) -> Sym {
         with(|p| p.push(Node::Input(v)))
@@ -68,6 +73,16 @@ pub enum Node {
 }
 
 impl Node {
+    /// The nodes this one is computed from.
+    pub fn operands(self) -> impl Iterator<Item = Sym> {
+        let (a, b) = match self {
+            Node::Const(_) | Node::Input(_) => (None, None),
+            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => (Some(a), Some(b)),
+            Node::Neg(a) | Node::Recip(a) | Node::Sin(a) | Node::Cos(a) => (Some(a), None),
+        };
+        a.into_iter().chain(b)
+    }
+
     /// The value of a constant node.
     pub fn constant(self) -> Option<f64> {
         match self {
@@ -134,8 +149,8 @@ impl Program {
         match node {
             Node::Add(a, b) => match (self.value(a), self.value(b)) {
                 (Some(x), Some(y)) => self.constant(x + y),
-                (Some(x), _) if x == 0.0 => b,
-                (_, Some(y)) if y == 0.0 => a,
+                (Some(0.0), _) => b,
+                (_, Some(0.0)) => a,
                 _ => match (negated(self, a), negated(self, b)) {
                     (_, Some(nb)) => self.push(Node::Sub(a, nb)),
                     (Some(na), _) => self.push(Node::Sub(b, na)),
@@ -144,8 +159,8 @@ impl Program {
             },
             Node::Sub(a, b) => match (self.value(a), self.value(b)) {
                 (Some(x), Some(y)) => self.constant(x - y),
-                (_, Some(y)) if y == 0.0 => a,
-                (Some(x), _) if x == 0.0 => self.push(Node::Neg(b)),
+                (_, Some(0.0)) => a,
+                (Some(0.0), _) => self.push(Node::Neg(b)),
                 _ if a == b => self.constant(0.0),
                 _ => match negated(self, b) {
                     Some(nb) => self.push(Node::Add(a, nb)),
@@ -154,11 +169,11 @@ impl Program {
             },
             Node::Mul(a, b) => match (self.value(a), self.value(b)) {
                 (Some(x), Some(y)) => self.constant(x * y),
-                (Some(x), _) | (_, Some(x)) if x == 0.0 => self.constant(0.0),
-                (Some(x), _) if x == 1.0 => b,
-                (_, Some(y)) if y == 1.0 => a,
-                (Some(x), _) if x == -1.0 => self.push(Node::Neg(b)),
-                (_, Some(y)) if y == -1.0 => self.push(Node::Neg(a)),
+                (Some(0.0), _) | (_, Some(0.0)) => self.constant(0.0),
+                (Some(1.0), _) => b,
+                (_, Some(1.0)) => a,
+                (Some(-1.0), _) => self.push(Node::Neg(b)),
+                (_, Some(-1.0)) => self.push(Node::Neg(a)),
                 _ => match (negated(self, a), negated(self, b)) {
                     (Some(na), Some(nb)) => self.push(Node::Mul(na, nb)),
                     (Some(na), None) => {

@@ -333,21 +333,32 @@ impl VehicleEquations {
         e.eval(&|x| self.symbols.value(x, eta, eta_dot, &[0.0, 0.0]))
     }
 
-    /// M̄, C̄ and g = 0 for code generation ([`super::emit()`]).
-    pub fn code(&self) -> super::emit::EomCode<'_> {
-        use super::emit::Entries;
+    /// M̄, C̄ and g = 0 for code generation ([`super::emit()`]): each matrix its numerators
+    /// times one reciprocal of their common denominator; with `numeric` the model's values are
+    /// folded in.
+    pub fn code(&self, numeric: bool) -> super::emit::EomCode {
+        use super::emit::{Entries, sym_of};
+        use super::trace::{Sym, record};
+        let values = self.symbols.values();
+        let values = numeric.then_some(values.as_slice());
+        let ((mass, coriolis, zero), program) = record(|| {
+            let over = |rows: &[Vec<Expr>], den: &Expr| -> Vec<Vec<Sym>> {
+                let inv = sym_of(den, values).recip();
+                rows.iter().map(|row| row.iter().map(|e| sym_of(e, values) * inv).collect()).collect()
+            };
+            let zero = <Sym as num_traits::Zero>::zero();
+            (over(&self.mass, &self.mass_denominator), over(&self.coriolis, &self.coriolis_denominator), zero)
+        });
         super::emit::EomCode {
-            model: &self.model,
+            model: self.model.clone(),
             equation: "Reduced equations (seed 001, eq 27), q = eta = [phi_b, theta]: \
                        M_bar(q) qdd + C_bar(q, qd) qd = J^T Gamma (gravity is 0: the vehicle moves in a plane)",
-            symbols: &self.symbols,
-            mass: Entries { rows: self.mass.clone(), vector: false, denominator: Some(self.mass_denominator.clone()) },
-            coriolis: Entries {
-                rows: self.coriolis.clone(),
-                vector: false,
-                denominator: Some(self.coriolis_denominator.clone()),
-            },
-            gravity: Entries::vector(vec![Expr::zero(), Expr::zero()]),
+            symbols: self.symbols.clone(),
+            numeric,
+            program,
+            mass: Entries { rows: mass, vector: false },
+            coriolis: Entries { rows: coriolis, vector: false },
+            gravity: Entries { rows: vec![vec![zero]; 2], vector: true },
         }
     }
 }
