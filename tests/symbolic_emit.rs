@@ -1,7 +1,7 @@
 //! `eom --emit`: the generated Python, Rust and C, run by their own toolchains, evaluate to what
 //! the numeric engine computes (CRBA, the Christoffel Coriolis matrix, the gravity vector) at
-//! pseudo-random states, for every shipped chain. A missing toolchain skips its language with a
-//! note on stderr.
+//! pseudo-random states, for every shipped chain; the MATLAB too, in GNU Octave. A missing
+//! toolchain skips its language with a note on stderr.
 //!
 //! The generated code is the engine's recursions traced, so this checks the tracer and the
 //! writers; that the recursions are the Lagrange equations is checked against the independently
@@ -223,7 +223,6 @@ fn generated_c_compiles_and_equals_the_numeric_engine() {
 
 #[test]
 fn generated_matlab_has_the_three_functions_and_one_based_indices() {
-    // no MATLAB or Octave here to run it: check its shape
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/planar-2link.toml");
     let Model::Chain(c) = load(&path).unwrap().0 else { panic!() };
     let text = emit(&chain_code(&c, false).unwrap(), Language::Matlab).unwrap();
@@ -234,6 +233,37 @@ fn generated_matlab_has_the_three_functions_and_one_based_indices() {
         assert!(text.contains(f), "{f}\n{text}");
     }
     assert!(text.contains("cos_q1 = cos(q(2));") && !text.contains("q[") && !text.contains("q(0)"), "{text}");
+}
+
+#[test]
+fn generated_matlab_runs_in_octave_and_equals_the_numeric_engine() {
+    if !have("octave-cli") {
+        return;
+    }
+    // one directory and one Octave run per parameter mode: both variants' functions share a name
+    for numeric_params in [false, true] {
+        let dir = tempfile::tempdir().unwrap();
+        let mut driver = String::new();
+        for c in chains() {
+            let text = emit(&chain_code(&c, numeric_params).unwrap(), Language::Matlab).unwrap();
+            let name = text["function [M, C, G] = ".len()..text.find('(').unwrap()].to_string();
+            std::fs::write(dir.path().join(format!("{name}.m")), &text).unwrap();
+            for (q, qd) in states(&c) {
+                let (q, qd) = (list(&q, "[", "]'"), list(&qd, "[", "]'"));
+                // M' and C' flatten column-major into M's and C's rows; the defaults of p apply
+                driver.push_str(&format!("[M, C, G] = {name}({q}, {qd}); printf('%.17g\\n', M', C', G);\n"));
+            }
+        }
+        let printed = run(Command::new("octave-cli")
+            .args(["--no-gui", "--quiet", "--norc", "--eval", &driver])
+            .current_dir(dir.path()));
+        let mut numbers = printed.lines();
+        for c in chains() {
+            let n = c.dof();
+            let chunk: Vec<&str> = numbers.by_ref().take(states(&c).len() * (2 * n * n + n)).collect();
+            compare(&format!("octave (numeric params {numeric_params})"), &c, &chunk.join("\n"));
+        }
+    }
 }
 
 #[test]

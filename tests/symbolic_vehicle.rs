@@ -157,7 +157,7 @@ fn output(cmd: &mut std::process::Command) -> Option<String> {
 }
 
 #[test]
-fn emitted_rust_and_c_compile_and_equal_the_numeric_route() {
+fn emitted_rust_c_and_matlab_run_and_equal_the_numeric_route() {
     // an unequal vehicle with the paper's wheel term: every parameter matters
     let v = vehicles().remove(3);
     let eq = derive_vehicle(&v).unwrap();
@@ -213,5 +213,24 @@ fn emitted_rust_and_c_compile_and_equal_the_numeric_route() {
             check("c (numeric params)", &output(&mut std::process::Command::new(&exe)).unwrap());
         }
         Err(_) => eprintln!("note: cc is not on PATH; skipping the generated C"),
+    }
+    // MATLAB in GNU Octave, with the parameters passed explicitly (the defaults are the model's)
+    let matlab = emit(&eq.code(false), Language::Matlab).unwrap();
+    let name = &matlab["function [M, C, G] = ".len()..matlab.find('(').unwrap()];
+    std::fs::write(dir.path().join(format!("{name}.m")), &matlab).unwrap();
+    let params: Vec<String> = eq.symbols.params.iter().map(|p| format!("'{}', {:?}", p.name, p.value)).collect();
+    let driver = format!(
+        "p = struct({}); [M, C, G] = {name}({qm}, {qdm}, p); printf('%.17g\\n', M', C', G);",
+        params.join(", "),
+        qm = q.clone() + "'",
+        qdm = qd.clone() + "'"
+    );
+    match output(
+        std::process::Command::new("octave-cli")
+            .args(["--no-gui", "--quiet", "--norc", "--eval", &driver])
+            .current_dir(dir.path()),
+    ) {
+        Some(printed) => check("matlab (octave, parameters passed)", &printed),
+        None => eprintln!("note: octave-cli is not on PATH; skipping the generated MATLAB"),
     }
 }
