@@ -36,6 +36,7 @@
 //! Allocation: the outputs are sized once; the loop over samples and pieces allocates nothing.
 
 use crate::dynamics::chain::{Workspace, kinetic_energy, potential_energy, rnea};
+use crate::dynamics::tape::{InverseTape, LANES};
 use crate::model::{Chain, JointKind};
 
 use super::task::Task;
@@ -429,11 +430,16 @@ fn check_task_fits(chain: &Chain, task: &Task) -> Result<(), InverseError> {
 }
 
 /// The fast path for many evaluations along a task (design search, duty cycles, benchmarks):
-/// τ at given times — one closed-form task state and one RNEA per time, no totals, no
-/// allocation per call. [`inverse`] is the full analysis (totals integrated exactly, peaks
-/// refined, energy audit) and costs several evaluations per sample.
+/// τ at given times — the closed-form task states, then RNEA compiled for the chain
+/// ([`InverseTape`]: the same numbers as [`rnea`], to the bit) over blocks of samples; no
+/// totals, no allocation per call. [`inverse`] is the full analysis (totals integrated exactly,
+/// peaks refined, energy audit) and costs several evaluations per sample.
 pub struct TaskForces<'a> {
-    ev: Evaluator<'a>,
+    task: &'a Task,
+    tape: InverseTape,
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    qdd: Vec<f64>,
 }
 
 impl<'a> TaskForces<'a> {
@@ -441,16 +447,14 @@ impl<'a> TaskForces<'a> {
     pub fn new(chain: &Chain, task: &'a Task) -> Result<TaskForces<'a>, InverseError> {
         check_task_fits(chain, task)?;
         let n = chain.dof();
-        Ok(TaskForces {
-            ev: Evaluator { task, ws: Workspace::new(chain), q: vec![0.0; n], qd: vec![0.0; n], qdd: vec![0.0; n] },
-        })
+        Ok(TaskForces { task, tape: InverseTape::new(chain), q: vec![0.0; n], qd: vec![0.0; n], qdd: vec![0.0; n] })
     }
 
     /// τ(t) for each t of `times`, row after row: `tau[k n + i]` is module i's force [N] or
     /// torque [N·m] at `times[k]` (at a time where q̈ jumps, the value just after).
     /// Panics if `tau.len() != times.len() · n`.
     pub fn forces(&mut self, times: &[f64], tau: &mut [f64]) {
-        let n = self.ev.q.len();
+        let n = self.q.len();
         assert_eq!(
             tau.len(),
             times.len() * n,
@@ -458,9 +462,12 @@ impl<'a> TaskForces<'a> {
             times.len() * n,
             times.len()
         );
-        for (&t, row) in times.iter().zip(tau.chunks_exact_mut(n)) {
-            self.ev.at(t, t);
-            row.copy_from_slice(self.ev.ws.tau.as_slice());
+        for (block, tau_block) in times.chunks(LANES).zip(tau.chunks_mut(LANES * n)) {
+            for (lane, &t) in block.iter().enumerate() {
+                self.task.state(t, &mut self.q, &mut self.qd, &mut self.qdd);
+                self.tape.set(lane, &self.q, &self.qd, &self.qdd);
+            }
+            self.tape.run(block.len(), tau_block);
         }
     }
 }

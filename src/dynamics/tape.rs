@@ -1,0 +1,347 @@
+//! Inverse dynamics compiled for one chain: RNEA traced once ([`crate::dynamics::symbolic::trace`])
+//! with the model's numbers folded in, then run as a register tape over blocks of samples.
+//!
+//! Folding the constants removes most of the generic algorithm's work. A joint axis along z
+//! makes most entries of its rotation 0 or 1, and a body's inertia about the joint is one
+//! number, not a product formed at every call. For `trttr-demining`, τ takes 184 operations,
+//! where the generic RNEA executes about 3700 instructions. The tape then runs each operation
+//! on [`LANES`] samples at once, structure-of-arrays, a loop the compiler vectorises. This is
+//! the design of CasADi's SX virtual machine, applied across samples. It suits the many-sample
+//! jobs: inverse dynamics along a task, sizing, arrangement search.
+//!
+//! The arithmetic is RNEA's own, operation for operation. Folding evaluates in f64 what the
+//! engine would, and the identities it applies (x + 0, x · 1, x · 0, −(−x), x − (−y), operand
+//! order of + and ·) are exact. The sines and cosines are `f64::sin_cos`, as in RNEA. So τ
+//! equals [`rnea`] to the last bit, up to the sign of a zero, and a test holds it to `==`.
+//!
+//! Hand-written: the tape is the traced program itself, and no crate evaluates such a graph
+//! across samples.
+
+use crate::dynamics::chain::{Workspace, rnea};
+use crate::dynamics::symbolic::trace::{Node, Sym, record};
+use crate::dynamics::symbolic::{Var, VarKind};
+use crate::model::Chain;
+
+/// Samples evaluated together: the width of every register.
+pub const LANES: usize = 16;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Op {
+    Add,
+    Sub,
+    Mul,
+    /// a · b + c.
+    MulAdd,
+    /// a · b − c.
+    MulSub,
+    /// c − a · b.
+    SubMul,
+    Neg,
+    Recip,
+    Sin,
+    Cos,
+}
+
+/// dst = op(a, b, c); operands an operation does not have repeat `a`. The fused forms round
+/// the product before the sum, exactly as the separate operations do.
+#[derive(Debug, Clone, Copy)]
+struct Instruction {
+    op: Op,
+    dst: u32,
+    a: u32,
+    b: u32,
+    c: u32,
+}
+
+/// (register, coordinate): what is loaded into an input register for each sample.
+type Load = (usize, usize);
+
+/// τ = RNEA(q, q̇, q̈) of one chain as a register tape (see the module docs).
+#[derive(Debug, Clone)]
+pub struct InverseTape {
+    n: usize,
+    /// Registers loaded from q, q̇ and q̈.
+    q_loads: Vec<Load>,
+    qd_loads: Vec<Load>,
+    qdd_loads: Vec<Load>,
+    /// (coordinate, sin register, cos register), either register possibly unused.
+    trig: Vec<(usize, Option<usize>, Option<usize>)>,
+    code: Vec<Instruction>,
+    outputs: Vec<u32>,
+    regs: Vec<[f64; LANES]>,
+}
+
+impl InverseTape {
+    /// Traces RNEA on `chain` with its numbers folded in and allocates the registers.
+    pub fn new(chain: &Chain) -> InverseTape {
+        let n = chain.dof();
+        let (tau, program) = record(|| {
+            let mut ws = Workspace::<Sym>::new(chain);
+            let input = |f: fn(usize) -> Var| -> Vec<Sym> { (0..n).map(|i| Sym::input(f(i))).collect() };
+            let (q, qd, qdd) = (input(Var::q), input(Var::qd), input(Var::qdd));
+            rnea(&mut ws, &q, &qd, &qdd).iter().copied().collect::<Vec<Sym>>()
+        });
+        let node = |k: usize| program.node(Sym::from_index(k));
+        let leaf = |k: usize| matches!(node(k), Node::Const(_) | Node::Input(_));
+        // uses of every node τ needs, by such nodes and by τ itself
+        let mut uses = vec![0u32; program.len()];
+        let mut stack: Vec<Sym> = tau.clone();
+        while let Some(s) = stack.pop() {
+            uses[s.index()] += 1;
+            if uses[s.index()] == 1 {
+                stack.extend(program.node(s).operands());
+            }
+        }
+        // a product used once, by a sum or difference, is fused into it
+        let fusable = |s: Sym| matches!(program.node(s), Node::Mul(..)) && uses[s.index()] == 1 && !tau.contains(&s);
+        let mut fused = vec![false; program.len()];
+        // each instruction as (op, dst node, operand nodes a, b, c)
+        let mut plan: Vec<(Op, usize, [Sym; 3])> = Vec::new();
+        for k in (0..program.len()).filter(|&k| uses[k] > 0 && !leaf(k)) {
+            let factors = |m: Sym| match program.node(m) {
+                Node::Mul(x, y) => (x, y),
+                _ => unreachable!("only products are fused"),
+            };
+            let (op, ops) = match node(k) {
+                Node::Add(a, b) if fusable(b) || fusable(a) => {
+                    let (m, other) = if fusable(b) { (b, a) } else { (a, b) };
+                    fused[m.index()] = true;
+                    let (x, y) = factors(m);
+                    (Op::MulAdd, [x, y, other])
+                }
+                Node::Sub(a, b) if fusable(a) => {
+                    fused[a.index()] = true;
+                    let (x, y) = factors(a);
+                    (Op::MulSub, [x, y, b])
+                }
+                Node::Sub(a, b) if fusable(b) => {
+                    fused[b.index()] = true;
+                    let (x, y) = factors(b);
+                    (Op::SubMul, [x, y, a])
+                }
+                Node::Add(a, b) => (Op::Add, [a, b, a]),
+                Node::Sub(a, b) => (Op::Sub, [a, b, a]),
+                Node::Mul(a, b) => (Op::Mul, [a, b, a]),
+                Node::Neg(a) => (Op::Neg, [a; 3]),
+                Node::Recip(a) => (Op::Recip, [a; 3]),
+                Node::Sin(a) => (Op::Sin, [a; 3]),
+                Node::Cos(a) => (Op::Cos, [a; 3]),
+                Node::Const(_) | Node::Input(_) => unreachable!("leaves are filtered out"),
+            };
+            plan.push((op, k, ops));
+        }
+        // a fused product was planned before its consumer marked it: drop it from the plan
+        plan.retain(|&(_, k, _)| !fused[k]);
+        // the last instruction reading each node (τ lives to the end)
+        let mut last_read = vec![0usize; program.len()];
+        for (i, (_, _, ops)) in plan.iter().enumerate() {
+            for s in ops {
+                last_read[s.index()] = i;
+            }
+        }
+        for t in &tau {
+            last_read[t.index()] = usize::MAX;
+        }
+        // registers: constants and inputs keep theirs, temporaries are reused after their last read
+        let mut regs: Vec<[f64; LANES]> = Vec::new();
+        let mut reg_of = vec![u32::MAX; program.len()];
+        let take = |regs: &mut Vec<[f64; LANES]>, value: f64| {
+            regs.push([value; LANES]);
+            (regs.len() - 1) as u32
+        };
+        let (mut q_loads, mut qd_loads, mut qdd_loads) = (Vec::new(), Vec::new(), Vec::new());
+        let mut trig: Vec<(usize, Option<usize>, Option<usize>)> = Vec::new();
+        for k in (0..program.len()).filter(|&k| uses[k] > 0 && leaf(k)) {
+            let r = take(&mut regs, node(k).constant().unwrap_or(0.0));
+            reg_of[k] = r;
+            let Node::Input(v) = node(k) else { continue };
+            let (r, i) = (r as usize, v.index as usize);
+            match v.kind {
+                VarKind::Coordinate => q_loads.push((r, i)),
+                VarKind::Rate => qd_loads.push((r, i)),
+                VarKind::Acceleration => qdd_loads.push((r, i)),
+                VarKind::Sin | VarKind::Cos => {
+                    let at = trig.iter().position(|t| t.0 == i).unwrap_or_else(|| {
+                        trig.push((i, None, None));
+                        trig.len() - 1
+                    });
+                    if v.kind == VarKind::Sin { trig[at].1 = Some(r) } else { trig[at].2 = Some(r) }
+                }
+                VarKind::Param => unreachable!("every parameter is folded in"),
+            }
+        }
+        let mut free: Vec<u32> = Vec::new();
+        let mut code = Vec::with_capacity(plan.len());
+        for (i, &(op, k, ops)) in plan.iter().enumerate() {
+            // dst is taken before the operands are freed: no instruction writes what it reads
+            let dst = free.pop().unwrap_or_else(|| take(&mut regs, 0.0));
+            reg_of[k] = dst;
+            let [a, b, c] = ops.map(|s| reg_of[s.index()]);
+            code.push(Instruction { op, dst, a, b, c });
+            for s in ops {
+                let r = reg_of[s.index()];
+                if !leaf(s.index()) && last_read[s.index()] == i && !free.contains(&r) {
+                    free.push(r);
+                }
+            }
+        }
+        let outputs = tau.iter().map(|t| reg_of[t.index()]).collect();
+        InverseTape { n, q_loads, qd_loads, qdd_loads, trig, code, outputs, regs }
+    }
+
+    /// Number of coordinates.
+    pub fn dof(&self) -> usize {
+        self.n
+    }
+
+    /// Number of operations per sample.
+    pub fn len(&self) -> usize {
+        self.code.len()
+    }
+
+    /// Whether τ needs no arithmetic (every τ_i a constant).
+    pub fn is_empty(&self) -> bool {
+        self.code.is_empty()
+    }
+
+    /// Puts sample (q, q̇, q̈) in lane `lane` of the next [`InverseTape::run`].
+    #[inline]
+    pub fn set(&mut self, lane: usize, q: &[f64], qd: &[f64], qdd: &[f64]) {
+        for (loads, x) in [(&self.q_loads, q), (&self.qd_loads, qd), (&self.qdd_loads, qdd)] {
+            for &(r, i) in loads {
+                self.regs[r][lane] = x[i];
+            }
+        }
+        for &(i, rs, rc) in &self.trig {
+            let (s, c) = q[i].sin_cos();
+            if let Some(r) = rs {
+                self.regs[r][lane] = s;
+            }
+            if let Some(r) = rc {
+                self.regs[r][lane] = c;
+            }
+        }
+    }
+
+    /// Runs the tape on every lane and writes τ of lanes 0..rows into the rows of `tau`
+    /// (`tau[k n + i]`: module i, lane k) [N | N·m]. Panics if `tau` has fewer than rows · n
+    /// values or rows > [`LANES`].
+    pub fn run(&mut self, rows: usize, tau: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU has AVX (just checked), all `run_avx` requires
+            unsafe { self.run_avx() };
+            self.write(rows, tau);
+            return;
+        }
+        self.execute();
+        self.write(rows, tau);
+    }
+
+    /// [`InverseTape::execute`] compiled for AVX: four lanes per instruction instead of SSE2's
+    /// two. Still separate multiplies and adds (Rust never fuses them), so the results are the
+    /// same bits.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    fn run_avx(&mut self) {
+        self.execute();
+    }
+
+    /// The instructions, on every lane.
+    #[inline(always)]
+    fn execute(&mut self) {
+        let regs = &mut self.regs;
+        for ins in &self.code {
+            let (a, b, c) = (regs[ins.a as usize], regs[ins.b as usize], regs[ins.c as usize]);
+            regs[ins.dst as usize] = match ins.op {
+                Op::Add => std::array::from_fn(|s| a[s] + b[s]),
+                Op::Sub => std::array::from_fn(|s| a[s] - b[s]),
+                Op::Mul => std::array::from_fn(|s| a[s] * b[s]),
+                Op::MulAdd => std::array::from_fn(|s| a[s] * b[s] + c[s]),
+                Op::MulSub => std::array::from_fn(|s| a[s] * b[s] - c[s]),
+                Op::SubMul => std::array::from_fn(|s| c[s] - a[s] * b[s]),
+                Op::Neg => std::array::from_fn(|s| -a[s]),
+                Op::Recip => std::array::from_fn(|s| 1.0 / a[s]),
+                Op::Sin => a.map(f64::sin),
+                Op::Cos => a.map(f64::cos),
+            };
+        }
+    }
+
+    /// τ of lanes 0..rows into the rows of `tau`.
+    fn write(&self, rows: usize, tau: &mut [f64]) {
+        let n = self.n;
+        for (lane, row) in tau[..rows * n].chunks_exact_mut(n).enumerate() {
+            for (t, &r) in row.iter_mut().zip(&self.outputs) {
+                *t = self.regs[r as usize][lane];
+            }
+        }
+    }
+
+    /// τ at every sample: `q`, `qd`, `qdd` and `tau` hold one row of n values per sample.
+    /// Panics if their lengths differ or are not a multiple of n.
+    pub fn forces(&mut self, q: &[f64], qd: &[f64], qdd: &[f64], tau: &mut [f64]) {
+        let n = self.n;
+        assert!(
+            q.len().is_multiple_of(n.max(1)) && [qd.len(), qdd.len(), tau.len()].iter().all(|&l| l == q.len()),
+            "expected q, qd, qdd and tau of one length, a multiple of {n}"
+        );
+        let block = LANES * n;
+        for (start, tau_block) in (0..q.len()).step_by(block.max(1)).zip(tau.chunks_mut(block.max(1))) {
+            let rows = tau_block.len() / n.max(1);
+            for lane in 0..rows {
+                let at = start + lane * n;
+                self.set(lane, &q[at..at + n], &qd[at..at + n], &qdd[at..at + n]);
+            }
+            self.run(rows, tau_block);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Model, load};
+    use crate::samples::{SplitMix64, serial_chain};
+
+    fn shipped(name: &str) -> Chain {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("models/{name}.toml"));
+        match load(&path).unwrap().0 {
+            Model::Chain(c) => c,
+            Model::Vehicle(_) => panic!("{name} is a chain"),
+        }
+    }
+
+    /// The tape does RNEA's operations (see the module docs), so τ is equal, not close.
+    #[test]
+    fn the_tape_equals_rnea_to_the_bit() {
+        let chains = ["trttr-demining", "trttr", "trttrr", "r6", "six-module", "pendulum", "lift"]
+            .map(shipped)
+            .into_iter()
+            .chain([serial_chain(9)]);
+        for chain in chains {
+            let n = chain.dof();
+            let mut tape = InverseTape::new(&chain);
+            let mut ws = Workspace::new(&chain);
+            let mut rng = SplitMix64(7);
+            let samples = 2 * LANES + 3; // two full blocks and a partial one
+            let mut draw = |scale: f64| (0..samples * n).map(|_| scale * rng.sym()).collect::<Vec<f64>>();
+            let (q, qd, qdd) = (draw(3.0), draw(2.0), draw(5.0));
+            let mut tau = vec![f64::NAN; samples * n];
+            tape.forces(&q, &qd, &qdd, &mut tau);
+            for k in 0..samples {
+                let row = k * n..(k + 1) * n;
+                let want = rnea(&mut ws, &q[row.clone()], &qd[row.clone()], &qdd[row.clone()]);
+                assert_eq!(&tau[row], want.as_slice(), "{} sample {k}", chain.name);
+            }
+        }
+    }
+
+    #[test]
+    fn folding_leaves_a_short_tape() {
+        // trttr-demining's axes are coordinate axes: most of the generic algorithm folds away
+        let tape = InverseTape::new(&shipped("trttr-demining"));
+        assert!(tape.len() < 250, "{} operations", tape.len());
+        assert!(tape.regs.len() < 200, "{} registers", tape.regs.len());
+    }
+}
