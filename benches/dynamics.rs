@@ -12,6 +12,7 @@ use std::time::Instant;
 use modyn::dynamics::chain::{
     CoriolisWorkspace, Workspace, bias, coriolis_matrix, crba, forward, gravity, kinetic_energy, potential_energy, rnea,
 };
+use modyn::dynamics::tape::InverseTape;
 use modyn::model::{Chain, JointKind, Model};
 use modyn::samples::SplitMix64;
 use modyn::sim::inverse::{TaskForces, inverse};
@@ -134,8 +135,10 @@ fn algorithms<'a>(chain: &'a Chain, s: &'a Samples, only_scaling: bool) -> Vec<A
 }
 
 /// Inverse dynamics of `models/trttr-demining.toml` along `tasks/trttr-demining.toml` at 1000
-/// evenly spaced times: the fast sampled path ([`TaskForces`]) and the full analysis
-/// ([`inverse`]: totals integrated exactly, peaks refined, energy audit), ns per 1000-sample run.
+/// evenly spaced times, ns per 1000-sample run: the fast sampled path ([`TaskForces`]: task
+/// states and the compiled RNEA), the compiled RNEA alone on the 1000 states computed
+/// beforehand ([`InverseTape`]), the generic RNEA on the same states, and the full analysis
+/// ([`inverse`]: totals integrated exactly, peaks refined, energy audit).
 fn along_task(root: &std::path::Path, reps: usize, calls: usize) -> Vec<String> {
     let (Model::Chain(chain), _) = modyn::model::load(&root.join("models/trttr-demining.toml")).expect("shipped model")
     else {
@@ -146,12 +149,41 @@ fn along_task(root: &std::path::Path, reps: usize, calls: usize) -> Vec<String> 
     let mut tau = vec![0.0; times.len() * chain.dof()];
     let mut fast = TaskForces::new(&chain, &task).expect("task fits");
     let dt = task.duration_s / 999.0;
+    let n = chain.dof();
+    let (mut q, mut qd, mut qdd) = (vec![0.0; 1000 * n], vec![0.0; 1000 * n], vec![0.0; 1000 * n]);
+    for (k, &t) in times.iter().enumerate() {
+        let row = k * n..(k + 1) * n;
+        task.state(t, &mut q[row.clone()], &mut qd[row.clone()], &mut qdd[row]);
+    }
+    let mut tape = InverseTape::new(&chain);
+    let mut tau_tape = vec![0.0; 1000 * n];
+    let mut tau_rnea = vec![0.0; 1000 * n];
+    let mut ws = Workspace::new(&chain);
     let mut algs: Vec<Algorithm> = vec![
         (
             "inverse_along_task_1000_samples",
             Box::new(|_| {
                 fast.forces(black_box(&times), &mut tau);
                 black_box(&tau);
+            }),
+        ),
+        (
+            "inverse_tape_1000_states",
+            Box::new(|_| {
+                tape.forces(black_box(&q), &qd, &qdd, &mut tau_tape);
+                black_box(&tau_tape);
+            }),
+        ),
+        (
+            "rnea_1000_states",
+            Box::new(|_| {
+                for (k, out) in tau_rnea.chunks_exact_mut(n).enumerate() {
+                    let row = k * n..(k + 1) * n;
+                    out.copy_from_slice(
+                        rnea(&mut ws, black_box(&q[row.clone()]), &qd[row.clone()], &qdd[row]).as_slice(),
+                    );
+                }
+                black_box(&tau_rnea);
             }),
         ),
         (

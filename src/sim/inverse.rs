@@ -39,7 +39,7 @@ use crate::dynamics::chain::{Workspace, kinetic_energy, potential_energy, rnea};
 use crate::dynamics::tape::{InverseTape, LANES};
 use crate::model::{Chain, JointKind};
 
-use super::task::Task;
+use super::task::{Task, TaskProfile};
 
 /// Output spacing when none is given [s].
 pub const DEFAULT_SAMPLE_DT_S: f64 = 0.01;
@@ -434,20 +434,26 @@ fn check_task_fits(chain: &Chain, task: &Task) -> Result<(), InverseError> {
 /// ([`InverseTape`]: the same numbers as [`rnea`], to the bit) over blocks of samples; no
 /// totals, no allocation per call. [`inverse`] is the full analysis (totals integrated exactly,
 /// peaks refined, energy audit) and costs several evaluations per sample.
-pub struct TaskForces<'a> {
-    task: &'a Task,
+pub struct TaskForces {
+    task: TaskProfile,
     tape: InverseTape,
     q: Vec<f64>,
     qd: Vec<f64>,
     qdd: Vec<f64>,
 }
 
-impl<'a> TaskForces<'a> {
+impl TaskForces {
     /// Buffers for `task` on `chain`; refuses a task loaded for another chain.
-    pub fn new(chain: &Chain, task: &'a Task) -> Result<TaskForces<'a>, InverseError> {
+    pub fn new(chain: &Chain, task: &Task) -> Result<TaskForces, InverseError> {
         check_task_fits(chain, task)?;
         let n = chain.dof();
-        Ok(TaskForces { task, tape: InverseTape::new(chain), q: vec![0.0; n], qd: vec![0.0; n], qdd: vec![0.0; n] })
+        Ok(TaskForces {
+            task: task.profile(),
+            tape: InverseTape::new(chain),
+            q: vec![0.0; n],
+            qd: vec![0.0; n],
+            qdd: vec![0.0; n],
+        })
     }
 
     /// τ(t) for each t of `times`, row after row: `tau[k n + i]` is module i's force [N] or

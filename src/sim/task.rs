@@ -158,21 +158,11 @@ impl Motion {
         }
     }
 
-    /// The segment boundaries of the law in local time (from the start of the move), segment k
-    /// spanning `[b[k − 1], b[k]]` for k = 1..=7 (some may be empty).
-    fn local_boundaries(&self) -> [f64; 8] {
-        let t = self.move_s;
-        match self.phases() {
-            Some((tj, ta)) => [0.0, tj, ta - tj, ta, t - ta, t - ta + tj, t - tj, t],
-            None => [0.0, t, t, t, t, t, t, t],
-        }
-    }
-
     /// The times where a derivative of the law jumps (start, end, segment corners), in
     /// increasing order, without repetitions [s].
     pub fn breakpoints(&self) -> Vec<f64> {
         let mut out: Vec<f64> = Vec::with_capacity(8);
-        for b in self.local_boundaries() {
+        for b in self.profile().bounds {
             let t = self.start_s + b;
             if out.last() != Some(&t) {
                 out.push(t);
@@ -183,29 +173,84 @@ impl Motion {
 
     /// The segment that contains time `t`; at a boundary, the one that starts there.
     pub fn segment(&self, t: f64) -> usize {
-        let tau = t - self.start_s;
-        if tau < 0.0 {
-            return BEFORE;
-        }
-        let b = self.local_boundaries();
-        (1..=7).find(|&k| tau < b[k]).unwrap_or(AFTER)
+        self.profile().segment(t)
     }
 
     /// q, q̇, q̈ at time t, evaluated with the closed form of the segment that contains t.
     pub fn at(&self, t: f64) -> Kinematics {
-        self.on_segment(self.segment(t), t)
+        let p = self.profile();
+        p.on_segment(p.segment(t), t)
     }
 
     /// q, q̇, q̈ at time t with the closed form of segment `segment` (from [`Motion::segment`]),
     /// also just outside it: at a segment's boundary, this gives the one-sided limit from that
     /// segment's side.
     pub fn on_segment(&self, segment: usize, t: f64) -> Kinematics {
+        self.profile().on_segment(segment, t)
+    }
+
+    /// The law with its constants (segment boundaries, v_max, a_max) computed, for evaluating
+    /// it at many times.
+    pub fn profile(&self) -> Profile {
+        let t = self.move_s;
+        let phases = self.phases().map(|(tj, ta)| {
+            let v_max = self.delta() / (t - ta); // Δ / (T (1 − f))
+            Phases { tj, ta, v_max, a_max: v_max / (ta - tj) }
+        });
+        let bounds = match phases {
+            Some(Phases { tj, ta, .. }) => [0.0, tj, ta - tj, ta, t - ta, t - ta + tj, t - tj, t],
+            None => [0.0, t, t, t, t, t, t, t],
+        };
+        Profile { from: self.from, to: self.to, start_s: self.start_s, move_s: t, bounds, phases }
+    }
+}
+
+/// A trapezoid's or s-curve's phase durations [s] and peaks [m/s, m/s² | rad/s, rad/s²].
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Phases {
+    /// Each jerk ramp (0 for a trapezoid).
+    tj: f64,
+    /// The acceleration phase.
+    ta: f64,
+    v_max: f64,
+    a_max: f64,
+}
+
+/// A [`Motion`]'s law with its constants computed once ([`Motion::profile`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Profile {
+    from: f64,
+    to: f64,
+    start_s: f64,
+    move_s: f64,
+    /// Segment k = 1..=7 spans `[bounds[k − 1], bounds[k]]` in local time (from the start of
+    /// the move); some may be empty.
+    bounds: [f64; 8],
+    /// None for a quintic.
+    phases: Option<Phases>,
+}
+
+impl Profile {
+    /// The segment that contains time `t`; at a boundary, the one that starts there.
+    #[inline]
+    pub fn segment(&self, t: f64) -> usize {
         let tau = t - self.start_s;
-        let d = self.delta();
+        if tau < 0.0 {
+            return BEFORE;
+        }
+        (1..=7).find(|&k| tau < self.bounds[k]).unwrap_or(AFTER)
+    }
+
+    /// q, q̇, q̈ at time t with the closed form of segment `segment` (see
+    /// [`Motion::on_segment`]).
+    #[inline]
+    pub fn on_segment(&self, segment: usize, t: f64) -> Kinematics {
+        let tau = t - self.start_s;
+        let d = self.to - self.from;
         let (p, v, a) = match segment {
             BEFORE => return Kinematics { q: self.from, qd: 0.0, qdd: 0.0 },
             AFTER => return Kinematics { q: self.to, qd: 0.0, qdd: 0.0 },
-            _ => match self.phases() {
+            _ => match self.phases {
                 None => {
                     let t = self.move_s;
                     let s = tau / t;
@@ -215,9 +260,7 @@ impl Motion {
                         d / (t * t) * 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s),
                     )
                 }
-                Some((tj, ta)) => {
-                    let v_max = d / (self.move_s - ta); // Δ / (T (1 − f))
-                    let a_max = v_max / (ta - tj);
+                Some(Phases { tj, ta, v_max, a_max }) => {
                     if segment <= 4 {
                         accel_half(segment, tau, tj, ta, v_max, a_max)
                     } else {
@@ -229,6 +272,12 @@ impl Motion {
             },
         };
         Kinematics { q: self.from + p, qd: v, qdd: a }
+    }
+
+    /// q, q̇, q̈ at time t.
+    #[inline]
+    pub fn at(&self, t: f64) -> Kinematics {
+        self.on_segment(self.segment(t), t)
     }
 }
 
@@ -254,6 +303,32 @@ fn accel_half(segment: usize, tau: f64, tj: f64, ta: f64, v_max: f64, a_max: f64
             (0.5 * v_max * ta - v_max * s + jerk * s * s * s / 6.0, v_max - 0.5 * jerk * s * s, jerk * s)
         }
         _ => (0.5 * v_max * ta + v_max * (tau - ta), v_max, 0.0),
+    }
+}
+
+/// A task's laws with their constants computed once ([`Task::profile`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TaskProfile {
+    modules: Vec<ModuleLaw>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum ModuleLaw {
+    /// At rest at this position throughout [m | rad].
+    Rests(f64),
+    Moves(Profile),
+}
+
+impl TaskProfile {
+    /// As [`Task::state`]: every module's q, q̇, q̈ at time t, the same numbers.
+    pub fn state(&self, t: f64, q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) {
+        for (i, law) in self.modules.iter().enumerate() {
+            let k = match law {
+                ModuleLaw::Moves(p) => p.at(t),
+                ModuleLaw::Rests(x) => Kinematics { q: *x, qd: 0.0, qdd: 0.0 },
+            };
+            (q[i], qd[i], qdd[i]) = (k.q, k.qd, k.qdd);
+        }
     }
 }
 
@@ -299,7 +374,10 @@ impl Task {
     /// one-sided limits at its ends.
     pub fn kinematics_on_piece(&self, i: usize, t: f64, probe: f64) -> Kinematics {
         match self.motion_of(i) {
-            Some(m) => m.on_segment(m.segment(probe), t),
+            Some(m) => {
+                let p = m.profile();
+                p.on_segment(p.segment(probe), t)
+            }
             None => Kinematics { q: self.initial[i], qd: 0.0, qdd: 0.0 },
         }
     }
@@ -317,6 +395,18 @@ impl Task {
             let k = self.kinematics_on_piece(i, t, probe);
             (q[i], qd[i], qdd[i]) = (k.q, k.qd, k.qdd);
         }
+    }
+
+    /// Every module's law with its constants computed once, for [`TaskProfile::state`] at
+    /// many times.
+    pub fn profile(&self) -> TaskProfile {
+        let modules = (0..self.dof())
+            .map(|i| match self.motion_of(i) {
+                Some(m) => ModuleLaw::Moves(m.profile()),
+                None => ModuleLaw::Rests(self.initial[i]),
+            })
+            .collect();
+        TaskProfile { modules }
     }
 
     /// Every time in [0, duration_s] where some module's law has a corner (including the
