@@ -201,10 +201,12 @@ fn along_task(root: &std::path::Path, reps: usize, calls: usize) -> Vec<String> 
 fn main() {
     // `cargo test --benches` runs this without `--bench`: a smoke test only
     let quick = !std::env::args().any(|a| a == "--bench");
+    // `cargo bench --bench dynamics -- NAME` times only the models whose name contains NAME
+    let only = std::env::args().skip(1).find(|a| !a.starts_with("--")).unwrap_or_default();
     let (reps, calls) = if quick { (1, 100) } else { (7, 1_000_000) };
     let mut lines = Vec::new();
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    for name in ["trttr", "trttrr", "r6"] {
+    for name in ["trttr", "trttrr", "r6"].into_iter().filter(|m| m.contains(only.as_str())) {
         let (Model::Chain(chain), _) =
             modyn::model::load(&root.join(format!("models/{name}.toml"))).expect("shipped model")
         else {
@@ -217,7 +219,8 @@ fn main() {
             lines.push(format!("modyn/{name}/{alg} {ns:.1}"));
         }
     }
-    for n in [2, 4, 8, 16, 32, 64] {
+    let growth = if "serial".contains(only.as_str()) { vec![2, 4, 8, 16, 32, 64] } else { vec![] };
+    for n in growth {
         let chain = modyn::samples::serial_chain(n);
         let s = samples(&chain, 1000);
         let mut algs = algorithms(&chain, &s, true);
@@ -227,10 +230,12 @@ fn main() {
             lines.push(format!("modyn/serial-{n}/{alg} {ns:.1}"));
         }
     }
-    lines.extend(along_task(root, reps, if quick { 2 } else { 400 }));
+    if "trttr-demining".contains(only.as_str()) {
+        lines.extend(along_task(root, reps, if quick { 2 } else { 400 }));
+    }
     let text = lines.join("\n") + "\n";
     print!("{text}");
-    if !quick {
+    if !quick && only.is_empty() {
         modyn::io::write_atomic(&root.join("target/modyn-bench/dynamics.txt"), text.as_bytes())
             .expect("writes results");
     }
