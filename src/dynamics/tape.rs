@@ -53,19 +53,29 @@ struct Instruction {
     c: u32,
 }
 
-/// (register, coordinate): what is loaded into an input register for each sample.
-type Load = (usize, usize);
+/// Coordinate i's inputs are registers 5i … 5i + 4: q, q̇, q̈, sin q, cos q (loaded whether or
+/// not τ reads them, so that loading does not branch).
+const INPUTS: usize = 5;
+
+/// The register of an input.
+fn input_register(v: Var) -> usize {
+    let offset = match v.kind {
+        VarKind::Coordinate => 0,
+        VarKind::Rate => 1,
+        VarKind::Acceleration => 2,
+        VarKind::Sin => 3,
+        VarKind::Cos => 4,
+        VarKind::Param => unreachable!("every parameter is folded in"),
+    };
+    INPUTS * v.index as usize + offset
+}
 
 /// τ = RNEA(q, q̇, q̈) of one chain as a register tape (see the module docs).
 #[derive(Debug, Clone)]
 pub struct InverseTape {
     n: usize,
-    /// Registers loaded from q, q̇ and q̈.
-    q_loads: Vec<Load>,
-    qd_loads: Vec<Load>,
-    qdd_loads: Vec<Load>,
-    /// (coordinate, sin register, cos register), either register possibly unused.
-    trig: Vec<(usize, Option<usize>, Option<usize>)>,
+    /// Per coordinate, whether τ needs sin q and cos q.
+    trig: Vec<bool>,
     code: Vec<Instruction>,
     outputs: Vec<u32>,
     regs: Vec<[f64; LANES]>,
@@ -142,33 +152,22 @@ impl InverseTape {
         for t in &tau {
             last_read[t.index()] = usize::MAX;
         }
-        // registers: constants and inputs keep theirs, temporaries are reused after their last read
-        let mut regs: Vec<[f64; LANES]> = Vec::new();
+        // registers: the inputs', then the constants', then temporaries reused after their last read
+        let mut regs: Vec<[f64; LANES]> = vec![[0.0; LANES]; INPUTS * n];
         let mut reg_of = vec![u32::MAX; program.len()];
         let take = |regs: &mut Vec<[f64; LANES]>, value: f64| {
             regs.push([value; LANES]);
             (regs.len() - 1) as u32
         };
-        let (mut q_loads, mut qd_loads, mut qdd_loads) = (Vec::new(), Vec::new(), Vec::new());
-        let mut trig: Vec<(usize, Option<usize>, Option<usize>)> = Vec::new();
+        let mut trig = vec![false; n];
         for k in (0..program.len()).filter(|&k| uses[k] > 0 && leaf(k)) {
-            let r = take(&mut regs, node(k).constant().unwrap_or(0.0));
-            reg_of[k] = r;
-            let Node::Input(v) = node(k) else { continue };
-            let (r, i) = (r as usize, v.index as usize);
-            match v.kind {
-                VarKind::Coordinate => q_loads.push((r, i)),
-                VarKind::Rate => qd_loads.push((r, i)),
-                VarKind::Acceleration => qdd_loads.push((r, i)),
-                VarKind::Sin | VarKind::Cos => {
-                    let at = trig.iter().position(|t| t.0 == i).unwrap_or_else(|| {
-                        trig.push((i, None, None));
-                        trig.len() - 1
-                    });
-                    if v.kind == VarKind::Sin { trig[at].1 = Some(r) } else { trig[at].2 = Some(r) }
+            reg_of[k] = match node(k) {
+                Node::Input(v) => {
+                    trig[v.index as usize] |= matches!(v.kind, VarKind::Sin | VarKind::Cos);
+                    input_register(v) as u32
                 }
-                VarKind::Param => unreachable!("every parameter is folded in"),
-            }
+                constant => take(&mut regs, constant.constant().unwrap_or(0.0)),
+            };
         }
         let mut free: Vec<u32> = Vec::new();
         let mut code = Vec::with_capacity(plan.len());
@@ -186,7 +185,7 @@ impl InverseTape {
             }
         }
         let outputs = tau.iter().map(|t| reg_of[t.index()]).collect();
-        InverseTape { n, q_loads, qd_loads, qdd_loads, trig, code, outputs, regs }
+        InverseTape { n, trig, code, outputs, regs }
     }
 
     /// Number of coordinates.
@@ -207,19 +206,22 @@ impl InverseTape {
     /// Puts sample (q, q̇, q̈) in lane `lane` of the next [`InverseTape::run`].
     #[inline]
     pub fn set(&mut self, lane: usize, q: &[f64], qd: &[f64], qdd: &[f64]) {
-        for (loads, x) in [(&self.q_loads, q), (&self.qd_loads, qd), (&self.qdd_loads, qdd)] {
-            for &(r, i) in loads {
-                self.regs[r][lane] = x[i];
-            }
+        for i in 0..self.n {
+            self.set_coordinate(lane, i, q[i], qd[i], qdd[i]);
         }
-        for &(i, rs, rc) in &self.trig {
-            let (s, c) = q[i].sin_cos();
-            if let Some(r) = rs {
-                self.regs[r][lane] = s;
-            }
-            if let Some(r) = rc {
-                self.regs[r][lane] = c;
-            }
+    }
+
+    /// Puts coordinate i's q, q̇, q̈ in lane `lane` of the next [`InverseTape::run`].
+    #[inline]
+    pub fn set_coordinate(&mut self, lane: usize, i: usize, q: f64, qd: f64, qdd: f64) {
+        let regs = &mut self.regs[INPUTS * i..INPUTS * (i + 1)];
+        regs[0][lane] = q;
+        regs[1][lane] = qd;
+        regs[2][lane] = qdd;
+        if self.trig[i] {
+            let (s, c) = q.sin_cos();
+            regs[3][lane] = s;
+            regs[4][lane] = c;
         }
     }
 
@@ -270,7 +272,7 @@ impl InverseTape {
 
     /// τ of lanes 0..rows into the rows of `tau`.
     fn write(&self, rows: usize, tau: &mut [f64]) {
-        let n = self.n;
+        let n = self.dof();
         for (lane, row) in tau[..rows * n].chunks_exact_mut(n).enumerate() {
             for (t, &r) in row.iter_mut().zip(&self.outputs) {
                 *t = self.regs[r as usize][lane];
@@ -281,7 +283,7 @@ impl InverseTape {
     /// τ at every sample: `q`, `qd`, `qdd` and `tau` hold one row of n values per sample.
     /// Panics if their lengths differ or are not a multiple of n.
     pub fn forces(&mut self, q: &[f64], qd: &[f64], qdd: &[f64], tau: &mut [f64]) {
-        let n = self.n;
+        let n = self.dof();
         assert!(
             q.len().is_multiple_of(n.max(1)) && [qd.len(), qdd.len(), tau.len()].iter().all(|&l| l == q.len()),
             "expected q, qd, qdd and tau of one length, a multiple of {n}"

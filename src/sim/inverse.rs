@@ -437,30 +437,20 @@ fn check_task_fits(chain: &Chain, task: &Task) -> Result<(), InverseError> {
 pub struct TaskForces {
     task: TaskProfile,
     tape: InverseTape,
-    q: Vec<f64>,
-    qd: Vec<f64>,
-    qdd: Vec<f64>,
 }
 
 impl TaskForces {
     /// Buffers for `task` on `chain`; refuses a task loaded for another chain.
     pub fn new(chain: &Chain, task: &Task) -> Result<TaskForces, InverseError> {
         check_task_fits(chain, task)?;
-        let n = chain.dof();
-        Ok(TaskForces {
-            task: task.profile(),
-            tape: InverseTape::new(chain),
-            q: vec![0.0; n],
-            qd: vec![0.0; n],
-            qdd: vec![0.0; n],
-        })
+        Ok(TaskForces { task: task.profile(), tape: InverseTape::new(chain) })
     }
 
     /// τ(t) for each t of `times`, row after row: `tau[k n + i]` is module i's force [N] or
     /// torque [N·m] at `times[k]` (at a time where q̈ jumps, the value just after).
     /// Panics if `tau.len() != times.len() · n`.
     pub fn forces(&mut self, times: &[f64], tau: &mut [f64]) {
-        let n = self.q.len();
+        let n = self.tape.dof();
         assert_eq!(
             tau.len(),
             times.len() * n,
@@ -470,8 +460,8 @@ impl TaskForces {
         );
         for (block, tau_block) in times.chunks(LANES).zip(tau.chunks_mut(LANES * n)) {
             for (lane, &t) in block.iter().enumerate() {
-                self.task.state(t, &mut self.q, &mut self.qd, &mut self.qdd);
-                self.tape.set(lane, &self.q, &self.qd, &self.qdd);
+                let tape = &mut self.tape;
+                self.task.each_module(t, |i, k| tape.set_coordinate(lane, i, k.q, k.qd, k.qdd));
             }
             self.tape.run(block.len(), tau_block);
         }

@@ -193,19 +193,34 @@ impl Motion {
     /// it at many times.
     pub fn profile(&self) -> Profile {
         let t = self.move_s;
-        let phases = self.phases().map(|(tj, ta)| {
-            let v_max = self.delta() / (t - ta); // Δ / (T (1 − f))
-            Phases { tj, ta, v_max, a_max: v_max / (ta - tj) }
-        });
-        let bounds = match phases {
-            Some(Phases { tj, ta, .. }) => [0.0, tj, ta - tj, ta, t - ta, t - ta + tj, t - tj, t],
-            None => [0.0, t, t, t, t, t, t, t],
+        let d = self.delta();
+        let shape = match self.phases() {
+            Some((tj, ta)) => {
+                let v_max = d / (t - ta); // Δ / (T (1 − f))
+                let a_max = v_max / (ta - tj);
+                Shape::Phased(Phases {
+                    tj,
+                    ta,
+                    v_max,
+                    a_max,
+                    jerk: a_max / tj, // infinite for a trapezoid, whose jerk segments are empty
+                    v1: 0.5 * a_max * tj,
+                    p1: a_max * tj * tj / 6.0,
+                    p_ta: 0.5 * v_max * ta,
+                })
+            }
+            None => Shape::Quintic { d30_t: d / t * 30.0, d60_t2: d / (t * t) * 60.0 },
         };
-        Profile { from: self.from, to: self.to, start_s: self.start_s, move_s: t, bounds, phases }
+        let bounds = match shape {
+            Shape::Phased(Phases { tj, ta, .. }) => [0.0, tj, ta - tj, ta, t - ta, t - ta + tj, t - tj, t],
+            Shape::Quintic { .. } => [0.0, t, t, t, t, t, t, t],
+        };
+        Profile { from: self.from, to: self.to, start_s: self.start_s, move_s: t, bounds, shape }
     }
 }
 
-/// A trapezoid's or s-curve's phase durations [s] and peaks [m/s, m/s² | rad/s, rad/s²].
+/// A trapezoid's or s-curve's phase durations [s], peaks [m/s, m/s², m/s³ | rad/s, …] and the
+/// state at the ends of its first segments.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Phases {
     /// Each jerk ramp (0 for a trapezoid).
@@ -214,6 +229,47 @@ struct Phases {
     ta: f64,
     v_max: f64,
     a_max: f64,
+    jerk: f64,
+    /// Speed and displacement at the end of the first jerk ramp.
+    v1: f64,
+    p1: f64,
+    /// Displacement at the end of the acceleration phase, v_max t_a / 2.
+    p_ta: f64,
+}
+
+impl Phases {
+    /// Displacement, velocity and acceleration on segment 1..=4 (jerk up, constant
+    /// acceleration, jerk down, cruise; for a trapezoid t_j = 0, and segments 1 and 3 are empty
+    /// and never asked for), at local time tau.
+    #[inline]
+    fn accel_half(&self, segment: usize, tau: f64) -> (f64, f64, f64) {
+        let Phases { tj, ta, v_max, a_max, jerk, v1, p1, p_ta } = *self;
+        match segment {
+            1 => (jerk * tau * tau * tau / 6.0, 0.5 * jerk * tau * tau, jerk * tau),
+            2 => {
+                let u = tau - tj;
+                (p1 + v1 * u + 0.5 * a_max * u * u, v1 + a_max * u, a_max)
+            }
+            3 => {
+                // the acceleration phase is symmetric about its middle: with s = t_a − tau,
+                // v = v_max − v₁(s) and p = v_max t_a / 2 − v_max s + p₁(s)
+                let s = ta - tau;
+                (p_ta - v_max * s + jerk * s * s * s / 6.0, v_max - 0.5 * jerk * s * s, jerk * s)
+            }
+            _ => (p_ta + v_max * (tau - ta), v_max, 0.0),
+        }
+    }
+}
+
+/// A law's constants.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Shape {
+    /// 30 Δ / T and 60 Δ / T².
+    Quintic {
+        d30_t: f64,
+        d60_t2: f64,
+    },
+    Phased(Phases),
 }
 
 /// A [`Motion`]'s law with its constants computed once ([`Motion::profile`]).
@@ -226,8 +282,7 @@ pub struct Profile {
     /// Segment k = 1..=7 spans `[bounds[k − 1], bounds[k]]` in local time (from the start of
     /// the move); some may be empty.
     bounds: [f64; 8],
-    /// None for a quintic.
-    phases: Option<Phases>,
+    shape: Shape,
 }
 
 impl Profile {
@@ -250,22 +305,21 @@ impl Profile {
         let (p, v, a) = match segment {
             BEFORE => return Kinematics { q: self.from, qd: 0.0, qdd: 0.0 },
             AFTER => return Kinematics { q: self.to, qd: 0.0, qdd: 0.0 },
-            _ => match self.phases {
-                None => {
-                    let t = self.move_s;
-                    let s = tau / t;
+            _ => match self.shape {
+                Shape::Quintic { d30_t, d60_t2 } => {
+                    let s = tau / self.move_s;
                     (
                         d * s * s * s * (10.0 + s * (-15.0 + 6.0 * s)),
-                        d / t * 30.0 * s * s * (1.0 - s) * (1.0 - s),
-                        d / (t * t) * 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s),
+                        d30_t * s * s * (1.0 - s) * (1.0 - s),
+                        d60_t2 * s * (1.0 - s) * (1.0 - 2.0 * s),
                     )
                 }
-                Some(Phases { tj, ta, v_max, a_max }) => {
+                Shape::Phased(phases) => {
                     if segment <= 4 {
-                        accel_half(segment, tau, tj, ta, v_max, a_max)
+                        phases.accel_half(segment, tau)
                     } else {
                         // the deceleration is the acceleration run backwards in time
-                        let (p, v, a) = accel_half(8 - segment, self.move_s - tau, tj, ta, v_max, a_max);
+                        let (p, v, a) = phases.accel_half(8 - segment, self.move_s - tau);
                         (d - p, v, -a)
                     }
                 }
@@ -278,31 +332,6 @@ impl Profile {
     #[inline]
     pub fn at(&self, t: f64) -> Kinematics {
         self.on_segment(self.segment(t), t)
-    }
-}
-
-/// Displacement, velocity and acceleration on segment 1..=4 (jerk up, constant acceleration,
-/// jerk down, cruise) of a trapezoid (t_j = 0: segments 1 and 3 are empty and never asked for)
-/// or s-curve, at local time tau.
-fn accel_half(segment: usize, tau: f64, tj: f64, ta: f64, v_max: f64, a_max: f64) -> (f64, f64, f64) {
-    match segment {
-        1 => {
-            let jerk = a_max / tj;
-            (jerk * tau * tau * tau / 6.0, 0.5 * jerk * tau * tau, jerk * tau)
-        }
-        2 => {
-            let u = tau - tj;
-            let v1 = 0.5 * a_max * tj;
-            (a_max * tj * tj / 6.0 + v1 * u + 0.5 * a_max * u * u, v1 + a_max * u, a_max)
-        }
-        3 => {
-            // the acceleration phase is symmetric about its middle: with s = t_a − tau,
-            // v = v_max − v₁(s) and p = v_max t_a / 2 − v_max s + p₁(s)
-            let jerk = a_max / tj;
-            let s = ta - tau;
-            (0.5 * v_max * ta - v_max * s + jerk * s * s * s / 6.0, v_max - 0.5 * jerk * s * s, jerk * s)
-        }
-        _ => (0.5 * v_max * ta + v_max * (tau - ta), v_max, 0.0),
     }
 }
 
@@ -322,12 +351,20 @@ enum ModuleLaw {
 impl TaskProfile {
     /// As [`Task::state`]: every module's q, q̇, q̈ at time t, the same numbers.
     pub fn state(&self, t: f64, q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) {
+        self.each_module(t, |i, k| (q[i], qd[i], qdd[i]) = (k.q, k.qd, k.qdd));
+    }
+
+    /// Calls `f(i, q, q̇, q̈ of module i)` at time t for every module, in order.
+    #[inline]
+    pub fn each_module(&self, t: f64, mut f: impl FnMut(usize, Kinematics)) {
         for (i, law) in self.modules.iter().enumerate() {
-            let k = match law {
-                ModuleLaw::Moves(p) => p.at(t),
-                ModuleLaw::Rests(x) => Kinematics { q: *x, qd: 0.0, qdd: 0.0 },
-            };
-            (q[i], qd[i], qdd[i]) = (k.q, k.qd, k.qdd);
+            f(
+                i,
+                match law {
+                    ModuleLaw::Moves(p) => p.at(t),
+                    ModuleLaw::Rests(x) => Kinematics { q: *x, qd: 0.0, qdd: 0.0 },
+                },
+            );
         }
     }
 }
