@@ -61,9 +61,10 @@ pub struct Workspace<T: Number = f64> {
     zeros: DVector<T>,
 }
 
-/// One module's numbers in a scalar type: what [`Workspace::from_constants`] is built from.
+/// One module's numbers in some type: f64, a [`Number`] for [`Workspace::from_constants`], or
+/// the symbolic layer's named parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ModuleConstants<T: Number> {
+pub struct ModuleConstants<T> {
     /// Rotation or translation.
     pub kind: JointKind,
     /// The joint axis in the module's frame (a unit vector).
@@ -99,24 +100,31 @@ impl ModuleConstants<f64> {
     }
 }
 
+impl<T: nalgebra::Scalar> ModuleConstants<T> {
+    /// Every number mapped by `f`.
+    pub fn map<U: nalgebra::Scalar>(&self, mut f: impl FnMut(&T) -> U) -> ModuleConstants<U> {
+        let mut v3 = |v: &Vector3<T>| Vector3::new(f(&v.x), f(&v.y), f(&v.z));
+        let (axis, placement_m, com_m) = (v3(&self.axis), v3(&self.placement_m), v3(&self.com_m));
+        let mut m3 = |m: &Matrix3<T>| Matrix3::from_fn(|r, c| f(&m[(r, c)]));
+        let (placement_rotation, inertia_kg_m2) = (m3(&self.placement_rotation), m3(&self.inertia_kg_m2));
+        ModuleConstants {
+            kind: self.kind,
+            axis,
+            placement_rotation,
+            placement_m,
+            mass_kg: f(&self.mass_kg),
+            com_m,
+            inertia_kg_m2,
+        }
+    }
+}
+
 impl<T: Number> Workspace<T> {
     /// Buffers for `chain`, with its constants converted to the scalar T.
     pub fn new(chain: &Chain) -> Workspace<T> {
-        let v3 = |v: &Vector3<f64>| v.map(T::constant);
-        let m3 = |m: &Matrix3<f64>| m.map(T::constant);
-        let modules: Vec<ModuleConstants<T>> = ModuleConstants::of(chain)
-            .iter()
-            .map(|m| ModuleConstants {
-                kind: m.kind,
-                axis: v3(&m.axis),
-                placement_rotation: m3(&m.placement_rotation),
-                placement_m: v3(&m.placement_m),
-                mass_kg: T::constant(m.mass_kg),
-                com_m: v3(&m.com_m),
-                inertia_kg_m2: m3(&m.inertia_kg_m2),
-            })
-            .collect();
-        Workspace::from_constants(&modules, v3(&chain.gravity_m_s2))
+        let modules: Vec<ModuleConstants<T>> =
+            ModuleConstants::of(chain).iter().map(|m| m.map(|&x| T::constant(x))).collect();
+        Workspace::from_constants(&modules, chain.gravity_m_s2.map(T::constant))
     }
 
     /// Buffers for the chain of `modules` (base first) under `gravity_m_s2`, the numbers given

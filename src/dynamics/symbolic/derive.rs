@@ -14,10 +14,11 @@
 // M, ∂M/∂q and C are indexed by i, j, k as the textbook writes them.
 #![allow(clippy::needless_range_loop)]
 
-use nalgebra::Matrix3;
+use nalgebra::{Matrix3, Vector3};
 
 use super::expr::{Expr, Var, VarKind};
 use super::rational::Rational;
+use crate::dynamics::chain::ModuleConstants;
 use crate::model::{Chain, JointKind};
 
 /// A constant of the model is taken as exactly 0 or ±1 within this distance: the loader builds
@@ -219,32 +220,13 @@ fn latex_name(name: &str) -> String {
     format!("\\mathrm{{{}}}", name.replace('_', "\\_"))
 }
 
-/// One module's numbers as expressions: each an exact 0 or ±1, or a named parameter.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ModuleSymbols {
-    /// Rotation or translation.
-    pub kind: JointKind,
-    /// m.
-    pub mass: Expr,
-    /// The centre of mass in the module's frame.
-    pub com: [Expr; 3],
-    /// The frame origin in the previous frame.
-    pub placement: [Expr; 3],
-    /// The inertia tensor about the centre of mass (symmetric).
-    pub inertia: [[Expr; 3]; 3],
-    /// The joint axis.
-    pub axis: [Expr; 3],
-    /// The placement rotation P.
-    pub placement_rotation: [[Expr; 3]; 3],
-}
-
 /// A chain's numbers as parameters: the table, each module's symbols and gravity.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChainSymbols {
     /// Parameters and coordinates.
     pub symbols: Symbols,
-    /// The modules, base first.
-    pub modules: Vec<ModuleSymbols>,
+    /// The modules' numbers, base first: each an exact 0 or ±1, or a named parameter.
+    pub modules: Vec<ModuleConstants<Expr>>,
     /// The gravity vector.
     pub gravity: [Expr; 3],
 }
@@ -318,7 +300,17 @@ pub fn chain_symbols(chain: &Chain) -> Result<ChainSymbols, SymbolicError> {
                 )
             })
         });
-        modules.push(ModuleSymbols { kind: m.kind, mass, com, placement, inertia, axis, placement_rotation });
+        let v3 = |v: V3| Vector3::from(v);
+        let m3 = |m: M3| Matrix3::from_fn(|r, c| m[r][c].clone());
+        modules.push(ModuleConstants {
+            kind: m.kind,
+            axis: v3(axis),
+            placement_rotation: m3(placement_rotation),
+            placement_m: v3(placement),
+            mass_kg: mass,
+            com_m: v3(com),
+            inertia_kg_m2: m3(inertia),
+        });
     }
     let mut names: Vec<&str> = t.params.iter().map(|p| p.name.as_str()).collect();
     names.sort_unstable();
@@ -348,7 +340,10 @@ pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
     let mut potential = Expr::zero();
     let half = Rational::new(1, 2);
     for (i, m) in modules.iter().enumerate() {
-        let ModuleSymbols { mass, com, placement: place, inertia, axis, placement_rotation: placement, .. } = m;
+        let v3 = |v: &Vector3<Expr>| -> V3 { std::array::from_fn(|k| v[k].clone()) };
+        let m3 = |m: &Matrix3<Expr>| -> M3 { std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)].clone())) };
+        let (mass, com, place, inertia) = (&m.mass_kg, &v3(&m.com_m), &v3(&m.placement_m), &m3(&m.inertia_kg_m2));
+        let (axis, placement) = (&v3(&m.axis), &m3(&m.placement_rotation));
         let qd = Expr::var(Var::qd(i));
         // R_i and r_i
         let (rot, origin) = match m.kind {

@@ -22,7 +22,7 @@
 
 use std::fmt::Write;
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 use num_traits::Zero;
 
 use super::derive::{ChainSymbols, SymbolicError, Symbols, chain_symbols};
@@ -96,21 +96,8 @@ pub fn chain_code(chain: &Chain, numeric: bool) -> Result<EomCode, SymbolicError
     let n = chain.dof();
     let ((mass, coriolis, gravity_vector), program) = record(|| {
         let sym = |e: &Expr| sym_of(e, numeric.then_some(values.as_slice()));
-        let v3 = |v: &[Expr; 3]| Vector3::from_fn(|k, _| sym(&v[k]));
-        let m3 = |m: &[[Expr; 3]; 3]| Matrix3::from_fn(|r, c| sym(&m[r][c]));
-        let constants: Vec<ModuleConstants<Sym>> = modules
-            .iter()
-            .map(|m| ModuleConstants {
-                kind: m.kind,
-                axis: v3(&m.axis),
-                placement_rotation: m3(&m.placement_rotation),
-                placement_m: v3(&m.placement),
-                mass_kg: sym(&m.mass),
-                com_m: v3(&m.com),
-                inertia_kg_m2: m3(&m.inertia),
-            })
-            .collect();
-        let mut ws = Workspace::from_constants(&constants, v3(&g));
+        let constants: Vec<ModuleConstants<Sym>> = modules.iter().map(|m| m.map(sym)).collect();
+        let mut ws = Workspace::from_constants(&constants, Vector3::from_fn(|k, _| sym(&g[k])));
         let q: Vec<Sym> = (0..n).map(|i| Sym::input(Var::q(i))).collect();
         let qd: Vec<Sym> = (0..n).map(|i| Sym::input(Var::qd(i))).collect();
         let rows = |m: &nalgebra::DMatrix<Sym>| (0..n).map(|i| (0..n).map(|j| m[(i, j)]).collect()).collect();
