@@ -53,6 +53,30 @@ pub fn run(model_path: &Path, at: &str, format: TextOrJson) -> anyhow::Result<()
     }
 }
 
+/// A note for when some joint axis or frame rotation of `chain` has entries other than 0 and
+/// ±1: each such entry is an independent symbol, the orthogonality of the rotations is not
+/// used, and the closed forms grow combinatorially (the six-module example: about 18 s and
+/// 160 MB of text).
+fn closed_forms_growth_note(chain: &Chain) -> anyhow::Result<Option<String>> {
+    let symbols = symbolic::chain_symbols(chain).with_context(|| format!("naming the numbers of `{}`", chain.name))?;
+    let general: Vec<&str> = symbols
+        .symbols
+        .params
+        .iter()
+        .filter(|p| p.kind == symbolic::ParamKind::Constant)
+        .map(|p| p.name.as_str())
+        .collect();
+    Ok(general.first().map(|first| {
+        format!(
+            "note: `{}` has {} axis or frame-rotation entries other than 0 and ±1 ({first}, …); each is an \
+             independent symbol, so its closed forms are long and slow to derive. `modyn eom MODEL --emit LANG` \
+             writes compact code for any chain.",
+            chain.name,
+            general.len()
+        )
+    }))
+}
+
 /// `eom --symbolic`: the chain's equations of motion in closed form, as text or LaTeX.
 pub fn run_symbolic(
     model_path: &Path,
@@ -70,6 +94,9 @@ pub fn run_symbolic(
     let notation = if latex { symbolic::Notation::Latex } else { symbolic::Notation::Text };
     match super::load_model(model_path)? {
         Model::Chain(chain) => {
+            if let Some(note) = closed_forms_growth_note(&chain)? {
+                eprintln!("{note}");
+            }
             let eq = symbolic::derive_chain(&chain)
                 .with_context(|| format!("deriving the equations of `{}`", chain.name))?;
             super::emit(&symbolic::format_equations(&eq, notation, numeric_params))
@@ -243,4 +270,28 @@ fn vehicle(v: &Vehicle, at: &str, format: TextOrJson) -> anyhow::Result<()> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rotated_frames_get_a_note_before_the_long_derivation() {
+        let load = |name: &str| {
+            let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("models/{name}.toml"));
+            match crate::model::load(&path).unwrap().0 {
+                Model::Chain(c) => c,
+                Model::Vehicle(_) => panic!("{name} is a chain"),
+            }
+        };
+        let note = closed_forms_growth_note(&load("six-module")).unwrap().unwrap();
+        assert!(
+            note.contains("`six-module` has 23 axis or frame-rotation entries") && note.contains("--emit"),
+            "{note}"
+        );
+        for quiet in ["trttr-demining", "r6", "planar-2link"] {
+            assert_eq!(closed_forms_growth_note(&load(quiet)).unwrap(), None, "{quiet}");
+        }
+    }
 }
