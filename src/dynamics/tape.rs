@@ -4,8 +4,10 @@
 //! Folding the constants removes most of the generic algorithm's work. A joint axis along z
 //! makes most entries of its rotation 0 or 1, and a body's inertia about the joint is one
 //! number, not a product formed at every call. For `trttr-demining`, τ takes 184 operations,
-//! where the generic RNEA executes about 3700 instructions. The tape then runs each operation
-//! on [`LANES`] samples at once, structure-of-arrays, a loop the compiler vectorises. This is
+//! where the generic RNEA executes about 3700 instructions; fusing each product used once into
+//! the sum that consumes it (a·b + c, a·b − c, c − a·b, the product rounded first) leaves 130
+//! instructions. The tape runs each on [`LANES`] samples at once, structure-of-arrays, a loop
+//! the compiler vectorises (with AVX when the CPU has it, checked at run time). This is
 //! the design of CasADi's SX virtual machine, applied across samples. It suits the many-sample
 //! jobs: inverse dynamics along a task, sizing, arrangement search.
 //!
