@@ -349,12 +349,8 @@ enum ModuleLaw {
 }
 
 impl TaskProfile {
-    /// As [`Task::state`]: every module's q, q̇, q̈ at time t, the same numbers.
-    pub fn state(&self, t: f64, q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) {
-        self.each_module(t, |i, k| (q[i], qd[i], qdd[i]) = (k.q, k.qd, k.qdd));
-    }
-
-    /// Calls `f(i, q, q̇, q̈ of module i)` at time t for every module, in order.
+    /// Calls `f(i, q, q̇, q̈ of module i)` at time t for every module, in order: the numbers
+    /// of [`Task::state`].
     #[inline]
     pub fn each_module(&self, t: f64, mut f: impl FnMut(usize, Kinematics)) {
         for (i, law) in self.modules.iter().enumerate() {
@@ -434,7 +430,7 @@ impl Task {
         }
     }
 
-    /// Every module's law with its constants computed once, for [`TaskProfile::state`] at
+    /// Every module's law with its constants computed once, for [`TaskProfile::each_module`] at
     /// many times.
     pub fn profile(&self) -> TaskProfile {
         let modules = (0..self.dof())
