@@ -12,10 +12,11 @@ use nalgebra::{ClosedAddAssign, ClosedMulAssign, ClosedSubAssign, Matrix3, RealF
 use num_traits::{One, Zero};
 
 /// The scalar of the spatial algebra and the chain algorithms: a commutative ring with
-/// constants from f64 and the sine and cosine. Every `RealField` is one (f64, num-dual's dual
-/// numbers); so is [`Sym`](crate::dynamics::symbolic::trace::Sym), which records the arithmetic
-/// done with it as a straight-line program for code generation. Nothing here divides, takes a
-/// root or compares, so a traced run is the algorithm itself.
+/// constants from f64 and the sine and cosine. f64 is one, with [`crate::trig::sin_cos`] (the
+/// joint transforms' sine and cosine inline, bit for bit libm's); so are num-dual's dual numbers
+/// (exact derivatives), and [`Sym`](crate::dynamics::symbolic::trace::Sym), which records the
+/// arithmetic done with it as a straight-line program for code generation. Nothing here
+/// divides, takes a root or compares, so a traced run is the algorithm itself.
 pub trait Number:
     nalgebra::Scalar
     + Copy
@@ -32,16 +33,37 @@ pub trait Number:
     fn sin_and_cos(self) -> (Self, Self);
 }
 
-impl<T: RealField + Copy> Number for T {
+impl Number for f64 {
     #[inline]
-    fn constant(x: f64) -> T {
-        nalgebra::convert(x)
+    fn constant(x: f64) -> f64 {
+        x
     }
-    #[inline]
-    fn sin_and_cos(self) -> (T, T) {
-        self.sin_cos()
+    #[inline(always)]
+    fn sin_and_cos(self) -> (f64, f64) {
+        crate::trig::sin_cos(self)
     }
 }
+
+/// num-dual's scalar dual numbers (first and second derivatives), through their `RealField`
+/// implementations.
+macro_rules! dual_numbers {
+    ($($dual:ident),*) => {$(
+        impl<T> Number for num_dual::$dual<T>
+        where
+            num_dual::$dual<T>: RealField + Copy,
+        {
+            #[inline]
+            fn constant(x: f64) -> Self {
+                nalgebra::convert(x)
+            }
+            #[inline]
+            fn sin_and_cos(self) -> (Self, Self) {
+                nalgebra::ComplexField::sin_cos(self)
+            }
+        }
+    )*};
+}
+dual_numbers!(Dual, Dual2, HyperDual);
 
 /// A spatial motion vector (ω, v): angular velocity and the velocity of the frame's origin.
 #[derive(Debug, Clone, Copy, PartialEq)]
