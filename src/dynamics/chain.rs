@@ -34,7 +34,6 @@ struct Joint<T: Number> {
     placement_axis: Vector3<T>,
     inertia: Inertia<T>,
     mass: T,
-    com: Vector3<T>,
 }
 
 /// Scratch memory for the chain algorithms, for one chain and one thread.
@@ -146,7 +145,6 @@ impl<T: Number> Workspace<T> {
                     placement_axis: p * m.axis,
                     inertia: Inertia::from_com(m.mass_kg, m.com_m, m.inertia_kg_m2),
                     mass: m.mass_kg,
-                    com: m.com_m,
                 }
             })
             .collect();
@@ -240,7 +238,7 @@ pub fn rnea<'w, T: Number>(ws: &'w mut Workspace<T>, q: &[T], qd: &[T], qdd: &[T
     // gravity as a base acceleration: a₀ = (0, −g)
     let base = Motion { angular: Vector3::zeros(), linear: -ws.gravity };
     for i in 0..n {
-        let joint = ws.joints[i];
+        let joint = &ws.joints[i];
         let x = joint.transform(q[i]);
         ws.parent_from_body[i] = x;
         let s = joint.subspace();
@@ -358,17 +356,22 @@ pub fn kinetic_energy<T: Number>(ws: &mut Workspace<T>, q: &[T], qd: &[T]) -> T 
 
 /// Potential energy −Σ m_i g · c_i (centres of mass in the world) [J]; zero with all q = 0 and
 /// the chain's base at the origin.
+///
+/// Σ m_i c_i is accumulated from the tip as a composite first moment (as CRBA composes
+/// inertias): h ← R_i (m_i c_i + h) + (m_i + M) p_i, M ← M + m_i, with (R_i, p_i) = parent_from_body
+/// of module i, carries the first moment of bodies i…n into frame i − 1. No two rotations are
+/// multiplied: one rotation of a vector per module.
 pub fn potential_energy<T: Number>(ws: &mut Workspace<T>, q: &[T]) -> T {
     check_len(ws, "q", q);
-    let mut world_from_body = Transform::identity();
-    let mut energy = T::zero();
-    for i in 0..ws.dof() {
-        let joint = ws.joints[i];
-        world_from_body = world_from_body.compose(&joint.transform(q[i]));
-        let com = world_from_body.rotation * joint.com + world_from_body.translation;
-        energy -= ws.gravity.dot(&com) * joint.mass;
+    // the outboard bodies' first moment and mass, in the frame of the module last folded in
+    let (mut moment, mut mass) = (Vector3::zeros(), T::zero());
+    for i in (0..ws.dof()).rev() {
+        let joint = &ws.joints[i];
+        let x = joint.transform(q[i]);
+        moment = x.rotation * (joint.inertia.first_moment + moment) + x.translation * (joint.mass + mass);
+        mass += joint.mass;
     }
-    energy
+    -ws.gravity.dot(&moment)
 }
 
 /// The mass matrix is not positive definite at this state (a bug or an unphysical model).
