@@ -212,22 +212,19 @@ impl<T: Number> Transform<T> {
     /// I' = R I Rᵀ + 2 (h'·p) 1 − p h'ᵀ − h' pᵀ + m (|p|² 1 − p pᵀ)
     /// (the parallel-axis theorem, written with the first moment so that nothing is divided).
     ///
-    /// Evaluated as a symmetric matrix: with u = R h + (m/2) p the last four terms are
-    /// 2 (u·p) 1 − (p uᵀ + u pᵀ), and R I Rᵀ is formed on its upper triangle only (I is
-    /// symmetric), 60 multiplications instead of 99.
+    /// R I Rᵀ is formed on its upper triangle only (I is symmetric), then moved to the parent's
+    /// origin by [`Inertia::shifted`].
     pub fn inertia_to_parent(&self, i: &Inertia<T>) -> Inertia<T> {
-        let (m, r, p) = (i.mass, &self.rotation, &self.translation);
-        let h = r * i.first_moment; // R h, the first moment about the child origin in parent axes
-        let half_m = m * T::constant(0.5);
-        let u = h + p * half_m;
+        let r = &self.rotation;
         let a = r * i.rotational; // R I; then (R I Rᵀ)_jk = Σ_l a_jl r_kl
         let rir = |j: usize, k: usize| a[(j, 0)] * r[(k, 0)] + a[(j, 1)] * r[(k, 1)] + a[(j, 2)] * r[(k, 2)];
-        let diagonal = (u.dot(p)) * T::constant(2.0);
-        let entry = |j: usize, k: usize| rir(j, k) - (p[j] * u[k] + u[j] * p[k]);
-        let (xx, yy, zz) = (entry(0, 0) + diagonal, entry(1, 1) + diagonal, entry(2, 2) + diagonal);
-        let (xy, xz, yz) = (entry(0, 1), entry(0, 2), entry(1, 2));
-        let rotational = Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
-        Inertia { mass: m, first_moment: h + p * m, rotational }
+        let (xy, xz, yz) = (rir(0, 1), rir(0, 2), rir(1, 2));
+        let rotated = Inertia {
+            mass: i.mass,
+            first_moment: r * i.first_moment,
+            rotational: Matrix3::new(rir(0, 0), xy, xz, xy, rir(1, 1), yz, xz, yz, rir(2, 2)),
+        };
+        rotated.shifted(&self.translation)
     }
 }
 
@@ -238,6 +235,20 @@ fn point_mass_inertia<T: Number>(m: T, c: &Vector3<T>) -> Matrix3<T> {
 }
 
 impl<T: Number> Inertia<T> {
+    /// The same body seen from an origin at −p (its axes unchanged), i.e. a child inertia in
+    /// the parent's coordinates when the child frame is only translated by p: m, h' = h + m p
+    /// and, with u = h + (m/2) p, I' = I + 2 (u·p) 1 − (p uᵀ + u pᵀ), a symmetric matrix.
+    #[inline]
+    pub fn shifted(&self, p: &Vector3<T>) -> Inertia<T> {
+        let (m, h) = (self.mass, &self.first_moment);
+        let u = h + p * (m * T::constant(0.5));
+        let diagonal = u.dot(p) * T::constant(2.0);
+        let entry = |j: usize, k: usize| self.rotational[(j, k)] - (p[j] * u[k] + u[j] * p[k]);
+        let (xx, yy, zz) = (entry(0, 0) + diagonal, entry(1, 1) + diagonal, entry(2, 2) + diagonal);
+        let (xy, xz, yz) = (entry(0, 1), entry(0, 2), entry(1, 2));
+        Inertia { mass: m, first_moment: h + p * m, rotational: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz) }
+    }
+
     /// A body of mass m with centre of mass c and inertia I_c about it.
     pub fn from_com(mass: T, com: Vector3<T>, about_com: Matrix3<T>) -> Self {
         Inertia { mass, first_moment: com * mass, rotational: about_com + point_mass_inertia(mass, &com) }

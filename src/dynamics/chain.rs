@@ -34,6 +34,9 @@ struct Joint<T: Number> {
     placement_axis: Vector3<T>,
     inertia: Inertia<T>,
     mass: T,
+    /// A translation whose frame is not rotated from its parent's (P = 1): parent_from_body is
+    /// then a pure translation, and CRBA leaves R's zeros and ones out of its two transforms.
+    translated: bool,
 }
 
 /// Scratch memory for the chain algorithms, for one chain and one thread.
@@ -121,9 +124,13 @@ impl<T: nalgebra::Scalar> ModuleConstants<T> {
 impl<T: Number> Workspace<T> {
     /// Buffers for `chain`, with its constants converted to the scalar T.
     pub fn new(chain: &Chain) -> Workspace<T> {
-        let modules: Vec<ModuleConstants<T>> =
-            ModuleConstants::of(chain).iter().map(|m| m.map(|&x| T::constant(x))).collect();
-        Workspace::from_constants(&modules, chain.gravity_m_s2.map(T::constant))
+        let numbers = ModuleConstants::of(chain);
+        let modules: Vec<ModuleConstants<T>> = numbers.iter().map(|m| m.map(|&x| T::constant(x))).collect();
+        let mut ws = Workspace::from_constants(&modules, chain.gravity_m_s2.map(T::constant));
+        for (joint, m) in ws.joints.iter_mut().zip(&numbers) {
+            joint.translated = m.kind == JointKind::Translation && m.placement_rotation == Matrix3::identity();
+        }
+        ws
     }
 
     /// Buffers for the chain of `modules` (base first) under `gravity_m_s2`, the numbers given
@@ -145,6 +152,7 @@ impl<T: Number> Workspace<T> {
                     placement_axis: p * m.axis,
                     inertia: Inertia::from_com(m.mass_kg, m.com_m, m.inertia_kg_m2),
                     mass: m.mass_kg,
+                    translated: false, // known only from the numbers: see `Workspace::new`
                 }
             })
             .collect();
@@ -190,6 +198,22 @@ impl<T: Number> Joint<T> {
                 translation: self.placement.translation + self.placement_axis * q,
             },
         }
+    }
+
+    /// A force on this module's body in the parent's frame, x = parent_from_body.
+    #[inline]
+    fn force_to_parent(&self, x: &Transform<T>, f: &Force<T>) -> Force<T> {
+        if self.translated {
+            Force { angular: f.angular + x.translation.cross(&f.linear), linear: f.linear }
+        } else {
+            x.force_to_parent(f)
+        }
+    }
+
+    /// A (composite) inertia of this module's body in the parent's frame, x = parent_from_body.
+    #[inline]
+    fn inertia_to_parent(&self, x: &Transform<T>, i: &Inertia<T>) -> Inertia<T> {
+        if self.translated { i.shifted(&x.translation) } else { x.inertia_to_parent(i) }
     }
 
     /// Sᵀ f: the joint's share of a body force, a · n (rotation) or a · f (translation).
@@ -312,7 +336,7 @@ fn crba_at_transforms<T: Number>(ws: &mut Workspace<T>) -> &DMatrix<T> {
     }
     // composite inertias, outermost first: Ic_{i−1} += X Ic_i
     for i in (1..n).rev() {
-        let c = ws.parent_from_body[i].inertia_to_parent(&ws.composite[i]);
+        let c = ws.joints[i].inertia_to_parent(&ws.parent_from_body[i], &ws.composite[i]);
         ws.composite[i - 1] += c;
     }
     for i in 0..n {
@@ -320,7 +344,7 @@ fn crba_at_transforms<T: Number>(ws: &mut Workspace<T>) -> &DMatrix<T> {
         let mut f = ws.joints[i].inertia_times_subspace(&ws.composite[i]);
         ws.mass[(i, i)] = ws.joints[i].project(&f);
         for j in (0..i).rev() {
-            f = ws.parent_from_body[j + 1].force_to_parent(&f);
+            f = ws.joints[j + 1].force_to_parent(&ws.parent_from_body[j + 1], &f);
             let m = ws.joints[j].project(&f);
             ws.mass[(i, j)] = m;
             ws.mass[(j, i)] = m;
