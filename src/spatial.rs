@@ -228,6 +228,72 @@ impl<T: Number> Transform<T> {
     }
 }
 
+/// A transform whose rotation turns about coordinate axis K (0 = x, 1 = y, 2 = z) only,
+/// x_parent = R_K x_child + p: what a rotation joint about ±x, ±y or ±z with an unrotated frame
+/// gives. The same maps as [`Transform`]'s with R's zeros and ones left out of the arithmetic;
+/// R's entries are read from the transform, so the results are the general maps' to the bit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AxisRotation<T: Number, const K: usize> {
+    /// R_ii = R_jj, the cosine (i, j, K cyclic).
+    cos: T,
+    /// R_ji = −R_ij, the sine.
+    sin: T,
+    /// p [m].
+    translation: Vector3<T>,
+}
+
+impl<T: Number, const K: usize> AxisRotation<T, K> {
+    /// The plane turned: (i, j) with (i, j, K) cyclic.
+    const I: usize = (K + 1) % 3;
+    const J: usize = (K + 2) % 3;
+
+    /// `x` read as a rotation about axis K (its other entries are taken to be R's zeros and ones).
+    #[inline]
+    pub fn of(x: &Transform<T>) -> Self {
+        AxisRotation {
+            cos: x.rotation[(Self::I, Self::I)],
+            sin: x.rotation[(Self::J, Self::I)],
+            translation: x.translation,
+        }
+    }
+
+    /// R v.
+    #[inline]
+    fn rotate(&self, v: &Vector3<T>) -> Vector3<T> {
+        let (i, j, (c, s)) = (Self::I, Self::J, (self.cos, self.sin));
+        let mut out = *v;
+        out[i] = c * v[i] - s * v[j];
+        out[j] = s * v[i] + c * v[j];
+        out
+    }
+
+    /// A child-frame force in parent coordinates: (R n + p × R f, R f).
+    #[inline]
+    pub fn force_to_parent(&self, f: &Force<T>) -> Force<T> {
+        let lin = self.rotate(&f.linear);
+        Force { angular: self.rotate(&f.angular) + self.translation.cross(&lin), linear: lin }
+    }
+
+    /// A child-frame inertia in parent coordinates: R I Rᵀ (rows i and j, then columns i and
+    /// j, turned), R h, then [`Inertia::shifted`] by p.
+    pub fn inertia_to_parent(&self, inertia: &Inertia<T>) -> Inertia<T> {
+        let (i, j, (c, s)) = (Self::I, Self::J, (self.cos, self.sin));
+        let mut r = inertia.rotational;
+        for col in 0..3 {
+            let (x, y) = (r[(i, col)], r[(j, col)]);
+            r[(i, col)] = c * x - s * y;
+            r[(j, col)] = s * x + c * y;
+        }
+        for row in 0..3 {
+            let (x, y) = (r[(row, i)], r[(row, j)]);
+            r[(row, i)] = c * x - s * y;
+            r[(row, j)] = s * x + c * y;
+        }
+        let rotated = Inertia { mass: inertia.mass, first_moment: self.rotate(&inertia.first_moment), rotational: r };
+        rotated.shifted(&self.translation)
+    }
+}
+
 /// m (|c|² 1 − c cᵀ): the inertia of a point mass m at c about the origin.
 #[inline]
 fn point_mass_inertia<T: Number>(m: T, c: &Vector3<T>) -> Matrix3<T> {
@@ -311,6 +377,53 @@ mod tests {
         let a = x.force_to_parent(&i.times(&v));
         let b = x.inertia_to_parent(&i).times(&x.motion_to_parent(&v));
         assert!((a.angular - b.angular).norm() < 1e-14 && (a.linear - b.linear).norm() < 1e-14);
+    }
+
+    /// The rotation of a joint about ±e_k with an unrotated frame, built as the chain builds it
+    /// (Rodrigues: 1 + sin q [a]× + (1 − cos q) [a]×²).
+    fn about_axis(k: usize, sign: f64, q: f64) -> Transform<f64> {
+        let mut a = Vector3::zeros();
+        a[k] = sign;
+        let m = a.cross_matrix();
+        let (s, c) = q.sin_cos();
+        Transform {
+            rotation: Matrix3::identity() + m * s + m * m * (1.0 - c),
+            translation: Vector3::new(0.2, -0.4, 0.9),
+        }
+    }
+
+    fn body() -> Inertia<f64> {
+        Inertia::from_com(
+            2.5,
+            Vector3::new(0.1, 0.05, -0.2),
+            Matrix3::new(0.3, 0.01, 0.0, 0.01, 0.2, 0.02, 0.0, 0.02, 0.25),
+        )
+    }
+
+    /// The shortcuts CRBA takes for axis rotations and pure translations give the general maps'
+    /// numbers to the bit (`==`), for every axis, both signs, and angles in every quadrant.
+    #[test]
+    fn axis_rotation_and_shift_equal_the_general_maps_to_the_bit() {
+        let f = Force { angular: Vector3::new(-1.0, 0.4, 2.0), linear: Vector3::new(0.3, 0.2, -0.9) };
+        for q in [0.3, -1.2, 2.5, -3.0] {
+            for sign in [1.0, -1.0] {
+                let check = |x: &Transform<f64>, force: Force<f64>, inertia: Inertia<f64>| {
+                    assert_eq!(force, x.force_to_parent(&f));
+                    assert_eq!(inertia, x.inertia_to_parent(&body()));
+                };
+                let x = about_axis(0, sign, q);
+                let r = AxisRotation::<f64, 0>::of(&x);
+                check(&x, r.force_to_parent(&f), r.inertia_to_parent(&body()));
+                let x = about_axis(1, sign, q);
+                let r = AxisRotation::<f64, 1>::of(&x);
+                check(&x, r.force_to_parent(&f), r.inertia_to_parent(&body()));
+                let x = about_axis(2, sign, q);
+                let r = AxisRotation::<f64, 2>::of(&x);
+                check(&x, r.force_to_parent(&f), r.inertia_to_parent(&body()));
+            }
+        }
+        let x = Transform { rotation: Matrix3::identity(), translation: Vector3::new(0.2, -0.4, 0.9) };
+        assert_eq!(body().shifted(&x.translation), x.inertia_to_parent(&body()));
     }
 
     #[test]

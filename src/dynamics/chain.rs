@@ -18,7 +18,7 @@
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 
 use crate::model::{Chain, JointKind};
-use crate::spatial::{Force, Inertia, Motion, Number, Transform};
+use crate::spatial::{AxisRotation, Force, Inertia, Motion, Number, Transform};
 
 /// One module's constants in the workspace's scalar type.
 #[derive(Debug, Clone, Copy)]
@@ -34,9 +34,37 @@ struct Joint<T: Number> {
     placement_axis: Vector3<T>,
     inertia: Inertia<T>,
     mass: T,
-    /// A translation whose frame is not rotated from its parent's (P = 1): parent_from_body is
-    /// then a pure translation, and CRBA leaves R's zeros and ones out of its two transforms.
-    translated: bool,
+    /// What parent_from_body is, for CRBA's two transforms to leave R's zeros and ones out.
+    frame: Frame,
+}
+
+/// The shape of a module's parent_from_body, fixed by its joint and placement.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Frame {
+    /// A translation with an unrotated placement (P = 1): a pure translation.
+    Translated,
+    /// A rotation about ±x, ±y or ±z (index 0, 1, 2) with P = 1: an [`AxisRotation`].
+    AboutAxis(usize),
+    /// Anything else.
+    General,
+}
+
+impl Frame {
+    fn of(m: &ModuleConstants<f64>) -> Frame {
+        if m.placement_rotation != Matrix3::identity() {
+            return Frame::General;
+        }
+        match m.kind {
+            JointKind::Translation => Frame::Translated,
+            JointKind::Rotation => {
+                let mut along = (0..3).filter(|&k| m.axis[k] != 0.0);
+                match (along.next(), along.next()) {
+                    (Some(k), None) => Frame::AboutAxis(k),
+                    _ => Frame::General,
+                }
+            }
+        }
+    }
 }
 
 /// Scratch memory for the chain algorithms, for one chain and one thread.
@@ -128,7 +156,7 @@ impl<T: Number> Workspace<T> {
         let modules: Vec<ModuleConstants<T>> = numbers.iter().map(|m| m.map(|&x| T::constant(x))).collect();
         let mut ws = Workspace::from_constants(&modules, chain.gravity_m_s2.map(T::constant));
         for (joint, m) in ws.joints.iter_mut().zip(&numbers) {
-            joint.translated = m.kind == JointKind::Translation && m.placement_rotation == Matrix3::identity();
+            joint.frame = Frame::of(m);
         }
         ws
     }
@@ -152,7 +180,7 @@ impl<T: Number> Workspace<T> {
                     placement_axis: p * m.axis,
                     inertia: Inertia::from_com(m.mass_kg, m.com_m, m.inertia_kg_m2),
                     mass: m.mass_kg,
-                    translated: false, // known only from the numbers: see `Workspace::new`
+                    frame: Frame::General, // known only from the numbers: see `Workspace::new`
                 }
             })
             .collect();
@@ -203,17 +231,25 @@ impl<T: Number> Joint<T> {
     /// A force on this module's body in the parent's frame, x = parent_from_body.
     #[inline]
     fn force_to_parent(&self, x: &Transform<T>, f: &Force<T>) -> Force<T> {
-        if self.translated {
-            Force { angular: f.angular + x.translation.cross(&f.linear), linear: f.linear }
-        } else {
-            x.force_to_parent(f)
+        match self.frame {
+            Frame::Translated => Force { angular: f.angular + x.translation.cross(&f.linear), linear: f.linear },
+            Frame::AboutAxis(0) => AxisRotation::<T, 0>::of(x).force_to_parent(f),
+            Frame::AboutAxis(1) => AxisRotation::<T, 1>::of(x).force_to_parent(f),
+            Frame::AboutAxis(_) => AxisRotation::<T, 2>::of(x).force_to_parent(f),
+            Frame::General => x.force_to_parent(f),
         }
     }
 
     /// A (composite) inertia of this module's body in the parent's frame, x = parent_from_body.
     #[inline]
     fn inertia_to_parent(&self, x: &Transform<T>, i: &Inertia<T>) -> Inertia<T> {
-        if self.translated { i.shifted(&x.translation) } else { x.inertia_to_parent(i) }
+        match self.frame {
+            Frame::Translated => i.shifted(&x.translation),
+            Frame::AboutAxis(0) => AxisRotation::<T, 0>::of(x).inertia_to_parent(i),
+            Frame::AboutAxis(1) => AxisRotation::<T, 1>::of(x).inertia_to_parent(i),
+            Frame::AboutAxis(_) => AxisRotation::<T, 2>::of(x).inertia_to_parent(i),
+            Frame::General => x.inertia_to_parent(i),
+        }
     }
 
     /// Sᵀ f: the joint's share of a body force, a · n (rotation) or a · f (translation).
