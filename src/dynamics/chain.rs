@@ -35,6 +35,8 @@ struct Joint<T: Number> {
     inertia: Inertia<T>,
     mass: T,
     /// What parent_from_body is, for CRBA's two transforms to leave R's zeros and ones out.
+    /// (The same shortcuts in RNEA's passes save 7 % of its instructions yet run 15-35 % slower
+    /// in interleaved A/B runs, so RNEA, and the tape traced from it, use the general maps.)
     frame: Frame,
 }
 
