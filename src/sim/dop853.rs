@@ -9,7 +9,7 @@ use nalgebra::SVector;
 
 use super::integrator::{
     DenseOutput, Ending, Event, IntegrationError, Integrator, Limits, OdeSystem, Stages, Stats, StepControl,
-    Tolerances, drive, error_norm,
+    Tolerances, drive, mean_square_error,
 };
 use tableau::*;
 
@@ -301,15 +301,15 @@ impl<const N: usize> Stages<N> for Dop853Stages<N> {
         let err5 = k1 * ER1 + k6 * ER6 + k7 * ER7 + k8 * ER8 + k9 * ER9 + k10 * ER10 + k11 * ER11 + k12 * ER12;
         let err3 = slope - k1 * BHH1 - k9 * BHH2 - k12 * BHH3;
         // err = h e5² / sqrt(e5² + 0.01 e3²) on root-mean-square norms: DOP853's
-        // ERR = |h| ERR5 sqrt(1 / (N (ERR5 + 0.01 ERR3))) on sums of squares
-        let (e5, e3) = (error_norm(&err5, &y, &y1, tol), error_norm(&err3, &y, &y1, tol));
-        let deno = e5 * e5 + 0.01 * e3 * e3;
+        // ERR = |h| ERR5 sqrt(1 / (N (ERR5 + 0.01 ERR3))) on sums of squares; squared, no roots
+        let (e5_sq, e3_sq) = (mean_square_error(&err5, &y, &y1, tol), mean_square_error(&err3, &y, &y1, tol));
+        let deno = e5_sq + 0.01 * e3_sq;
         self.k = [k2, k3, k4, k5, k6, k7, k8, k9, k10, k11, k12];
         if !deno.is_finite() || !all_finite(&y1) {
             return None;
         }
-        let err = if deno > 0.0 { h * e5 * e5 / deno.sqrt() } else { 0.0 };
-        Some((y1, err))
+        let err_sq = if deno > 0.0 { h * h * e5_sq * e5_sq / deno } else { 0.0 };
+        Some((y1, err_sq))
     }
 
     fn accept<'a, S: OdeSystem<N>>(

@@ -6,7 +6,7 @@ use nalgebra::SVector;
 
 use super::integrator::{
     DenseOutput, Ending, Event, IntegrationError, Integrator, Limits, OdeSystem, Stages, Stats, StepControl,
-    Tolerances, drive, error_norm,
+    Tolerances, drive, mean_square_error,
 };
 
 /// Dormand–Prince 5(4), FSAL, with dense output (see the module docs).
@@ -127,21 +127,23 @@ impl<const N: usize> Stages<N> for Dopri5Stages<N> {
         stats: &mut Stats,
     ) -> Option<(SVector<f64, N>, f64)> {
         let (y, k1) = (*y, *k1);
-        // the seven stages
+        // the seven stages; each sum adds its newest stage last, with h folded into the
+        // coefficients, so that a stage waits on the one before it for one multiply-add only
         let k2 = system.rhs(t + C2 * h, &(y + k1 * (h * A21)));
-        let k3 = system.rhs(t + C3 * h, &(y + (k1 * A31 + k2 * A32) * h));
-        let k4 = system.rhs(t + C4 * h, &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h));
-        let k5 = system.rhs(t + C5 * h, &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h));
-        let k6 = system.rhs(t + h, &(y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h));
-        let y1 = y + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
+        let k3 = system.rhs(t + C3 * h, &(y + k1 * (h * A31) + k2 * (h * A32)));
+        let k4 = system.rhs(t + C4 * h, &(y + k1 * (h * A41) + k2 * (h * A42) + k3 * (h * A43)));
+        let k5 = system.rhs(t + C5 * h, &(y + k1 * (h * A51) + k2 * (h * A52) + k3 * (h * A53) + k4 * (h * A54)));
+        let y6 = y + k1 * (h * A61) + k2 * (h * A62) + k3 * (h * A63) + k4 * (h * A64) + k5 * (h * A65);
+        let k6 = system.rhs(t + h, &y6);
+        let y1 = y + k1 * (h * A71) + k3 * (h * A73) + k4 * (h * A74) + k5 * (h * A75) + k6 * (h * A76);
         let k7 = system.rhs(t + h, &y1);
         stats.rhs_evaluations += 6;
         let err_vec = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
-        let err = error_norm(&err_vec, &y, &y1, tol);
+        let err_sq = mean_square_error(&err_vec, &y, &y1, tol);
         self.k = [k2, k3, k4, k5, k6, k7];
         // every stage enters err_vec with a non-zero weight, so a NaN or infinity in any of them
-        // makes err non-finite; y1 (an overflow) is checked by its sum
-        (err.is_finite() && y1.sum().is_finite()).then_some((y1, err))
+        // makes err_sq non-finite; y1 (an overflow) is checked by its sum
+        (err_sq.is_finite() && y1.sum().is_finite()).then_some((y1, err_sq))
     }
 
     fn accept<'a, S: OdeSystem<N>>(

@@ -136,6 +136,23 @@ pub trait Integrator<const N: usize> {
         O: FnMut(&dyn DenseOutput<N>);
 }
 
+/// Mean of (x_i / (atol + rtol max(|a_i|, |b_i|)))²: the square of the scaled error norm.
+/// Summed in four interleaved partial sums, not one running sum, so that the step-size control
+/// that waits on it (on the critical path of every step) waits for three additions, not N.
+pub(crate) fn mean_square_error<const N: usize>(
+    x: &SVector<f64, N>,
+    a: &SVector<f64, N>,
+    b: &SVector<f64, N>,
+    tol: Tolerances,
+) -> f64 {
+    let mut partial = [0.0; 4];
+    for i in 0..N {
+        let sk = tol.atol + tol.rtol * a[i].abs().max(b[i].abs());
+        partial[i % 4] += (x[i] / sk).powi(2);
+    }
+    ((partial[0] + partial[2]) + (partial[1] + partial[3])) / N as f64
+}
+
 /// Root-mean-square of x_i / (atol + rtol max(|a_i|, |b_i|)).
 pub(crate) fn error_norm<const N: usize>(
     x: &SVector<f64, N>,
@@ -143,13 +160,7 @@ pub(crate) fn error_norm<const N: usize>(
     b: &SVector<f64, N>,
     tol: Tolerances,
 ) -> f64 {
-    let sum: f64 = (0..N)
-        .map(|i| {
-            let sk = tol.atol + tol.rtol * a[i].abs().max(b[i].abs());
-            (x[i] / sk).powi(2)
-        })
-        .sum();
-    (sum / N as f64).sqrt()
+    mean_square_error(x, a, b, tol).sqrt()
 }
 
 /// Initial step size for a method of the given order (Hairer & Wanner, section II.4, "starting
@@ -209,12 +220,17 @@ fn locate_event<const N: usize, E: Event<N>>(step: &dyn DenseOutput<N>, event: &
 }
 
 /// Hairer's step-size control, shared by the methods. After an accepted step
-/// h_new = h / (err^expo / err_old^β / safety), kept within [fac_min, fac_max] · h and not
-/// above h right after a rejection (β > 0 is Lund's stabilisation); after a rejection
-/// h_new = h / min(err^expo / safety, 1 / fac_min); after non-finite numbers h_new = fac_min h.
+/// h_new = h safety err_old^β / err^expo, kept within [fac_min, fac_max] · h and not above h
+/// right after a rejection (β > 0 is Lund's stabilisation); after a rejection
+/// h_new = h max(safety / err^expo, fac_min); after non-finite numbers h_new = fac_min h.
+///
+/// It takes the *square* of the scaled error, err² (what the methods compute before a square
+/// root), and multiplies rather than divides: each root or division saved shortens every step,
+/// since the next step's first stage waits on h_new.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct StepControl {
-    expo: f64,
+    /// expo / 2, the exponent of err².
+    half_expo: f64,
     beta: f64,
     safety: f64,
     fac_min: f64,
@@ -228,26 +244,35 @@ impl StepControl {
     /// A controller with exponent `expo` (1 / order − 0.75 β for Hairer's codes), stabilisation
     /// `beta`, `safety` factor and step ratio limits.
     pub(crate) fn new(expo: f64, beta: f64, safety: f64, fac_min: f64, fac_max: f64) -> StepControl {
-        StepControl { expo, beta, safety, fac_min, fac_max, beta_ln_err_old: beta * 1e-4f64.ln(), last_rejected: false }
+        StepControl {
+            half_expo: 0.5 * expo,
+            beta,
+            safety,
+            fac_min,
+            fac_max,
+            beta_ln_err_old: beta * 1e-4f64.ln(),
+            last_rejected: false,
+        }
     }
 
-    /// The next step size after accepting step `h` with scaled error `err` ≤ 1.
-    pub(crate) fn accepted(&mut self, err: f64, h: f64) -> f64 {
-        // err^expo / err_old^β as one exponential of logarithms (each `powf` or `exp` costs about
+    /// The next step size after accepting step `h` with squared scaled error `err_sq` ≤ 1.
+    pub(crate) fn accepted(&mut self, err_sq: f64, h: f64) -> f64 {
+        // err_old^β / err^expo as one exponential of logarithms (each `powf` or `exp` costs about
         // as much as a right-hand side)
-        let ln_err = err.ln();
-        let fac = ((self.expo * ln_err - self.beta_ln_err_old).exp() / self.safety)
-            .clamp(1.0 / self.fac_max, 1.0 / self.fac_min);
-        self.beta_ln_err_old = self.beta * ln_err.max(1e-4f64.ln());
-        let h_new = if self.last_rejected { (h / fac).min(h) } else { h / fac };
+        let ln_err_sq = err_sq.ln();
+        let fac =
+            (self.safety * (self.beta_ln_err_old - self.half_expo * ln_err_sq).exp()).clamp(self.fac_min, self.fac_max);
+        self.beta_ln_err_old = self.beta * (0.5 * ln_err_sq).max(1e-4f64.ln());
+        let h_new = h * fac;
+        let h_new = if self.last_rejected { h_new.min(h) } else { h_new };
         self.last_rejected = false;
         h_new
     }
 
-    /// The retry after rejecting step `h` with scaled error `err` > 1.
-    pub(crate) fn rejected(&mut self, err: f64, h: f64) -> f64 {
+    /// The retry after rejecting step `h` with squared scaled error `err_sq` > 1.
+    pub(crate) fn rejected(&mut self, err_sq: f64, h: f64) -> f64 {
         self.last_rejected = true;
-        h / (err.powf(self.expo) / self.safety).min(1.0 / self.fac_min)
+        h * (self.safety / err_sq.powf(self.half_expo)).max(self.fac_min)
     }
 
     /// The retry after a step that produced NaN or infinity, or `NonFinite` once that retry
@@ -318,8 +343,8 @@ pub(crate) trait Stages<const N: usize> {
     /// Order, for the initial step size.
     const ORDER: u32;
 
-    /// A step of size `h` from (t, y), with k1 = f(t, y): the new state and its scaled error
-    /// (accepted if ≤ 1), or `None` if a number came out NaN or infinite. Counts its evaluations.
+    /// A step of size `h` from (t, y), with k1 = f(t, y): the new state and the square of its
+    /// scaled error (accepted if ≤ 1), or `None` if a number came out NaN or infinite. Counts its evaluations.
     #[allow(clippy::too_many_arguments)]
     fn attempt<S: OdeSystem<N>>(
         &mut self,
@@ -400,13 +425,13 @@ where
         if last {
             h = t_end - t;
         }
-        let Some((y1, err)) = method.attempt(system, t, &y, &k1, h, tol, &mut stats) else {
+        let Some((y1, err_sq)) = method.attempt(system, t, &y, &k1, h, tol, &mut stats) else {
             h = control.failed(t, h, &mut stats)?;
             continue;
         };
-        if err > 1.0 {
+        if err_sq > 1.0 {
             stats.rejected_steps += 1;
-            h = control.rejected(err, h);
+            h = control.rejected(err_sq, h);
             continue;
         }
         let k_next = {
@@ -420,7 +445,7 @@ where
             }
             k_next
         };
-        let h_new = control.accepted(err, h);
+        let h_new = control.accepted(err_sq, h);
         t += h;
         y = y1;
         k1 = k_next;
