@@ -237,6 +237,8 @@ pub struct BodySpeeds {
     base_yaw_weight: f64,
     /// Weight of W_t: I_t [kg·m²].
     trailer_yaw_weight: f64,
+    /// det K as a quartic in cos θ, lowest power first (see [`BodySpeeds::accelerations`]).
+    det_in_cos: [f64; 5],
 }
 
 impl BodySpeeds {
@@ -244,15 +246,36 @@ impl BodySpeeds {
     pub fn new(v: &Vehicle) -> BodySpeeds {
         let r = v.wheels.radius_m;
         let k_w = v.wheel_energy_coefficient();
+        let (l1, l2) = (v.l1(), v.l2());
+        let (a, wp) = (v.base.mass_kg * r * r + k_w, v.trailer.mass_kg * r * r + k_w);
+        let (wb, wt) = (v.base.yaw_inertia_kg_m2, v.trailer.yaw_inertia_kg_m2);
+        let lambda = l1 * l2 / r;
+        // K₁₁ = a0 + a1 c + a2 c², K₂₂ = b0 + b2 c², K₁₂ = s (g0 + g1 c), s² = 1 − c²
+        let (a0, a1, a2) = (
+            a * l2 * l2 + wp * l1 * l1 + (wb + wt) * r * r,
+            2.0 * (a + wp) * l1 * l2,
+            a * l1 * l1 + wp * l2 * l2 - (wb + wt) * r * r,
+        );
+        let (b0, b2) = (wp * lambda * lambda + wb * l2 * l2, wt * l1 * l1 - wp * lambda * lambda);
+        let (g0, g1) = (wp * lambda * l1 + r * wb * l2, wp * lambda * l2 - r * wt * l1);
+        // det K = K₁₁ K₂₂ − (1 − c²)(g0 + g1 c)²
+        let det_in_cos = [
+            a0 * b0 - g0 * g0,
+            a1 * b0 - 2.0 * g0 * g1,
+            a2 * b0 + a0 * b2 - g1 * g1 + g0 * g0,
+            a1 * b2 + 2.0 * g0 * g1,
+            a2 * b2 + g1 * g1,
+        ];
         BodySpeeds {
-            l1: v.l1(),
-            l2: v.l2(),
+            l1,
+            l2,
             r,
-            l1_l2_over_r: v.l1() * v.l2() / r,
-            base_spin_weight: v.base.mass_kg * r * r + k_w,
-            trailer_spin_weight: v.trailer.mass_kg * r * r + k_w,
-            base_yaw_weight: v.base.yaw_inertia_kg_m2,
-            trailer_yaw_weight: v.trailer.yaw_inertia_kg_m2,
+            l1_l2_over_r: lambda,
+            base_spin_weight: a,
+            trailer_spin_weight: wp,
+            base_yaw_weight: wb,
+            trailer_yaw_weight: wt,
+            det_in_cos,
         }
     }
 
@@ -315,6 +338,10 @@ impl BodySpeeds {
     /// K₁₁ = A D² + w_P E² + (w_b + w_t) r² s², K₁₂ = s (w_P λ E + r (w_b L2 − w_t L1 c)),
     /// K₂₂ = w_P λ² s² + w_b L2² + w_t L1² c², H₁ = E ρ − r s (w_b + w_t) g,
     /// H₂ = λ s ρ + (w_t L1 c − w_b L2) g. The test below checks them against the rows.
+    ///
+    /// The one division waits on det K, the longest chain of a step's stages; so det K is a
+    /// quartic in c alone (s² = 1 − c²), with coefficients formed once in [`BodySpeeds::new`],
+    /// and evaluated by Estrin's scheme: three multiply-adds deep after c, not six.
     #[inline(always)]
     pub fn accelerations(&self, theta_rad: f64, eta_dot: &Vector2<f64>, force: &Vector2<f64>) -> ([f64; 2], f64) {
         let (l1, l2, r) = (self.l1, self.l2, self.r);
@@ -334,7 +361,9 @@ impl BodySpeeds {
         let h2 = lambda * s * rho + (wt * l1 * c - wb * l2) * g;
         let d3 = d * d * d;
         let (r1, r2) = (d3 * force[0] - h1, d3 * force[1] - h2);
-        let det = k11 * k22 - k12 * k12;
+        let [p0, p1, p2, p3, p4] = self.det_in_cos;
+        let c2 = c * c;
+        let det = (p0 + p1 * c) + c2 * ((p2 + p3 * c) + c2 * p4);
         let inv = (d * det).recip();
         let eta_ddot = [(k22 * r1 - k12 * r2) * inv, (k11 * r2 - k12 * r1) * inv];
         let yaw_rate = -(r * s * u + l2 * w) * det * inv;
