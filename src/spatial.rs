@@ -13,7 +13,7 @@ use num_traits::{One, Zero};
 
 /// The scalar of the spatial algebra and the chain algorithms: a commutative ring with
 /// constants from f64 and the sine and cosine. f64 is one, with [`crate::trig::sin_cos`] (the
-/// joint transforms' sine and cosine inline, bit for bit libm's); so are num-dual's dual numbers
+/// joint transforms' sine and cosine inline, below one ulp like libm's); so are num-dual's dual numbers
 /// (exact derivatives), and [`Sym`](crate::dynamics::symbolic::trace::Sym), which records the
 /// arithmetic done with it as a straight-line program for code generation. Nothing here
 /// divides, takes a root or compares, so a traced run is the algorithm itself.

@@ -4,11 +4,17 @@
 //! Written here because no crate offers an *inlinable* sincos: `libm::sincos` (musl's and
 //! FreeBSD's algorithms, < 1 ulp) is a call into a function that carries the whole argument
 //! reduction, and `f64::sin_cos` is two calls into the C library. On |x| ≤ π/4 — articulation
-//! angles, most joint angles, a heading that stays near its start — [`sin_cos`] evaluates the
-//! same two minimax polynomials as libm inline (FreeBSD's `__kernel_sin` / `__kernel_cos` with a
-//! zero tail), so its results are bit-identical to `libm::sincos` there (a test checks 200 000
-//! arguments); elsewhere it calls `libm::sincos`. About 40 % fewer instructions per evaluation
-//! than the call on case 2 of seed 001.
+//! angles, most joint angles, a heading that stays near its start — [`sin_cos`] evaluates
+//! libm's two minimax polynomials (FreeBSD's `__kernel_sin` / `__kernel_cos` with a zero tail)
+//! inline; elsewhere it calls `libm::sincos`. About 40 % fewer instructions per evaluation than
+//! the call on case 2 of seed 001.
+//!
+//! The polynomials are evaluated by Estrin's scheme, in pairs of terms, rather than libm's
+//! nested Horner form: the same coefficients, three multiply-adds deep instead of six, which
+//! shortens the simulator's step (each stage waits on the sine and cosine of the one before;
+//! 2 % of case 2's time). The price is that about 1 % of sines and 0.3 % of cosines round to
+//! the other neighbour of libm's result: both stay below one ulp from the true value (tests
+//! against a double-double reference and against libm).
 //!
 //! The polynomial coefficients are FreeBSD's (`/usr/src/lib/msun/src/k_sin.c`, `k_cos.c`):
 //! Copyright (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
@@ -49,25 +55,26 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     }
 }
 
-/// sin x for |x| ≤ π/4.
+/// sin x for |x| ≤ π/4: x + x z P(z) with z = x² and P of degree 5 (FreeBSD's coefficients).
 #[inline(always)]
 fn kernel_sin(x: f64) -> f64 {
     let z = x * x;
     let w = z * z;
-    let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
-    x + z * x * (S1 + z * r)
+    let p = ((S1 + z * S2) + w * (S3 + z * S4)) + (w * w) * (S5 + z * S6);
+    x + (z * x) * p
 }
 
-/// cos x for |x| ≤ π/4: 1 − x²/2 rounded, then the rest with the rounding error of that
+/// cos x for |x| ≤ π/4: 1 − z/2 + z² Q(z) with z = x² and Q of degree 5 (FreeBSD's
+/// coefficients); 1 − z/2 is rounded, then the rest is added with the rounding error of that
 /// subtraction put back.
 #[inline(always)]
 fn kernel_cos(x: f64) -> f64 {
     let z = x * x;
     let w = z * z;
-    let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+    let q = ((C1 + z * C2) + w * (C3 + z * C4)) + (w * w) * (C5 + z * C6);
     let hz = 0.5 * z;
     let one_minus_hz = 1.0 - hz;
-    one_minus_hz + (((1.0 - one_minus_hz) - hz) + z * r)
+    one_minus_hz + (((1.0 - one_minus_hz) - hz) + w * q)
 }
 
 #[cfg(test)]
@@ -75,10 +82,66 @@ mod tests {
     use super::*;
     use crate::samples::SplitMix64;
 
-    /// Bit for bit what libm gives, inside and outside the inline range, at its ends, at signed
-    /// zeros, tiny and subnormal arguments, and NaN / infinity.
+    /// sin x and cos x to double-double precision (≈ 1e-32 relative) on |x| ≤ π/4: their Taylor
+    /// series summed in (hi, lo) pairs with exact products (fused multiply-add) and sums.
+    fn reference(x: f64) -> ((f64, f64), (f64, f64)) {
+        fn two_sum(a: f64, b: f64) -> (f64, f64) {
+            let s = a + b;
+            let v = s - a;
+            (s, (a - (s - v)) + (b - v))
+        }
+        fn add(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+            let (s, e) = two_sum(a.0, b.0);
+            two_sum(s, e + a.1 + b.1)
+        }
+        fn mul(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+            let p = a.0 * b.0;
+            two_sum(p, a.0.mul_add(b.0, -p) + a.0 * b.1 + a.1 * b.0)
+        }
+        fn div(a: (f64, f64), k: f64) -> (f64, f64) {
+            let q = a.0 / k;
+            let r = add(a, mul((q, 0.0), (-k, 0.0)));
+            two_sum(q, r.0 / k)
+        }
+        let x2 = mul((x, 0.0), (x, 0.0));
+        let (mut sin, mut cos) = ((x, 0.0), (1.0, 0.0));
+        let (mut ts, mut tc) = ((x, 0.0), (1.0, 0.0));
+        for n in 1..=14 {
+            let n = f64::from(n);
+            ts = div(mul(ts, (-x2.0, -x2.1)), 2.0 * n * (2.0 * n + 1.0));
+            tc = div(mul(tc, (-x2.0, -x2.1)), (2.0 * n - 1.0) * (2.0 * n));
+            sin = add(sin, ts);
+            cos = add(cos, tc);
+        }
+        (sin, cos)
+    }
+
+    /// The error of `got` from the double-double `truth`, in units of the last place of `got`.
+    fn ulps(got: f64, truth: (f64, f64)) -> f64 {
+        ((got - truth.0) - truth.1).abs() / (got.abs().next_up() - got.abs())
+    }
+
+    /// Below one ulp from the true value on the inline range (Estrin's scheme keeps libm's
+    /// accuracy; the measured worst is about 0.75 ulp), including its ends and tiny arguments.
     #[test]
-    fn matches_libm_bit_for_bit() {
+    fn inline_range_is_within_one_ulp_of_the_true_value() {
+        let mut rng = SplitMix64(7);
+        let special = [1e-9, 2e-8, 1e-4, 0.5, FRAC_PI_4, -FRAC_PI_4];
+        let random = (0..100_000).map(|_| FRAC_PI_4 * rng.sym());
+        let (mut worst_sin, mut worst_cos) = (0.0f64, 0.0f64);
+        for x in special.into_iter().chain(random) {
+            let (s, c) = sin_cos(x);
+            let (rs, rc) = reference(x);
+            worst_sin = worst_sin.max(ulps(s, rs));
+            worst_cos = worst_cos.max(ulps(c, rc));
+        }
+        assert!(worst_sin < 1.0 && worst_cos < 1.0, "worst sin {worst_sin} ulp, cos {worst_cos} ulp");
+    }
+
+    /// libm's results to one ulp inside the inline range and bit for bit outside it (the call
+    /// itself), at its ends, at signed zeros, tiny and subnormal arguments, and NaN / infinity.
+    #[test]
+    fn matches_libm() {
         let mut rng = SplitMix64(7);
         let mut special = vec![0.0, -0.0, 1e-300, -5e-324, 1e-9, FRAC_PI_4, -FRAC_PI_4, FRAC_PI_4.next_up(), 1e6];
         special.extend([f64::INFINITY, f64::NEG_INFINITY]);
@@ -89,9 +152,12 @@ mod tests {
         for x in special.into_iter().chain(random) {
             let (s, c) = sin_cos(x);
             let (ls, lc) = libm::sincos(x);
-            assert!(s.to_bits() == ls.to_bits() || (s.is_nan() && ls.is_nan()), "sin({x:e}): {s:e} vs {ls:e}");
-            assert!(c.to_bits() == lc.to_bits() || (c.is_nan() && lc.is_nan()), "cos({x:e}): {c:e} vs {lc:e}");
+            let apart = |a: f64, b: f64| a.to_bits().abs_diff(b.to_bits());
+            let allowed = if x.abs() <= FRAC_PI_4 { 1 } else { 0 };
+            assert!(apart(s, ls) <= allowed || (s.is_nan() && ls.is_nan()), "sin({x:e}): {s:e} vs {ls:e}");
+            assert!(apart(c, lc) <= allowed || (c.is_nan() && lc.is_nan()), "cos({x:e}): {c:e} vs {lc:e}");
         }
+        assert_eq!(sin_cos(-0.0).0.to_bits(), (-0.0f64).to_bits());
         let (s, c) = sin_cos(f64::NAN);
         assert!(s.is_nan() && c.is_nan());
     }
