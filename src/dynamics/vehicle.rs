@@ -237,8 +237,69 @@ pub struct BodySpeeds {
     base_yaw_weight: f64,
     /// Weight of W_t: I_t [kg·m²].
     trailer_yaw_weight: f64,
-    /// det K as a quartic in cos θ, lowest power first (see [`BodySpeeds::accelerations`]).
-    det_in_cos: [f64; 5],
+    /// The constants of [`BodySpeeds::accelerations`].
+    closed: ClosedForm,
+}
+
+/// The closed form's constants (see [`BodySpeeds::accelerations`]): K's entries and det K as
+/// polynomials in c = cos θ (with s² = 1 − c²), lowest power first, and the products of
+/// parameters that H uses.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct ClosedForm {
+    /// K₁₁ = k11[0] + k11[1] c + k11[2] c².
+    k11: [f64; 3],
+    /// K₁₂ = s (k12[0] + k12[1] c).
+    k12: [f64; 2],
+    /// K₂₂ = k22[0] + k22[1] c².
+    k22: [f64; 2],
+    /// det K, a quartic in c.
+    det: [f64; 5],
+    /// w_P (L1² − L2²) [kg·m⁴].
+    wp_l1_sq_minus_l2_sq: f64,
+    /// w_P λ [kg·m³].
+    wp_lambda: f64,
+    /// L1 L2 [m²].
+    l1_l2: f64,
+    /// r (w_b + w_t) [kg·m³].
+    r_yaw_sum: f64,
+    /// w_t L1 [kg·m³].
+    wt_l1: f64,
+    /// w_b L2 [kg·m³].
+    wb_l2: f64,
+}
+
+impl ClosedForm {
+    fn new(l1: f64, l2: f64, r: f64, [a, wp, wb, wt]: [f64; 4]) -> ClosedForm {
+        let lambda = l1 * l2 / r;
+        let k11 = [
+            a * l2 * l2 + wp * l1 * l1 + (wb + wt) * r * r,
+            2.0 * (a + wp) * l1 * l2,
+            a * l1 * l1 + wp * l2 * l2 - (wb + wt) * r * r,
+        ];
+        let k22 = [wp * lambda * lambda + wb * l2 * l2, wt * l1 * l1 - wp * lambda * lambda];
+        let [g0, g1] = [wp * lambda * l1 + r * wb * l2, wp * lambda * l2 - r * wt * l1];
+        let ([a0, a1, a2], [b0, b2]) = (k11, k22);
+        // det K = K₁₁ K₂₂ − (1 − c²)(g0 + g1 c)²
+        let det = [
+            a0 * b0 - g0 * g0,
+            a1 * b0 - 2.0 * g0 * g1,
+            a2 * b0 + a0 * b2 - g1 * g1 + g0 * g0,
+            a1 * b2 + 2.0 * g0 * g1,
+            a2 * b2 + g1 * g1,
+        ];
+        ClosedForm {
+            k11,
+            k12: [g0, g1],
+            k22,
+            det,
+            wp_l1_sq_minus_l2_sq: wp * (l1 * l1 - l2 * l2),
+            wp_lambda: wp * lambda,
+            l1_l2: l1 * l2,
+            r_yaw_sum: r * (wb + wt),
+            wt_l1: wt * l1,
+            wb_l2: wb * l2,
+        }
+    }
 }
 
 impl BodySpeeds {
@@ -249,33 +310,16 @@ impl BodySpeeds {
         let (l1, l2) = (v.l1(), v.l2());
         let (a, wp) = (v.base.mass_kg * r * r + k_w, v.trailer.mass_kg * r * r + k_w);
         let (wb, wt) = (v.base.yaw_inertia_kg_m2, v.trailer.yaw_inertia_kg_m2);
-        let lambda = l1 * l2 / r;
-        // K₁₁ = a0 + a1 c + a2 c², K₂₂ = b0 + b2 c², K₁₂ = s (g0 + g1 c), s² = 1 − c²
-        let (a0, a1, a2) = (
-            a * l2 * l2 + wp * l1 * l1 + (wb + wt) * r * r,
-            2.0 * (a + wp) * l1 * l2,
-            a * l1 * l1 + wp * l2 * l2 - (wb + wt) * r * r,
-        );
-        let (b0, b2) = (wp * lambda * lambda + wb * l2 * l2, wt * l1 * l1 - wp * lambda * lambda);
-        let (g0, g1) = (wp * lambda * l1 + r * wb * l2, wp * lambda * l2 - r * wt * l1);
-        // det K = K₁₁ K₂₂ − (1 − c²)(g0 + g1 c)²
-        let det_in_cos = [
-            a0 * b0 - g0 * g0,
-            a1 * b0 - 2.0 * g0 * g1,
-            a2 * b0 + a0 * b2 - g1 * g1 + g0 * g0,
-            a1 * b2 + 2.0 * g0 * g1,
-            a2 * b2 + g1 * g1,
-        ];
         BodySpeeds {
             l1,
             l2,
             r,
-            l1_l2_over_r: lambda,
+            l1_l2_over_r: l1 * l2 / r,
             base_spin_weight: a,
             trailer_spin_weight: wp,
             base_yaw_weight: wb,
             trailer_yaw_weight: wt,
-            det_in_cos,
+            closed: ClosedForm::new(l1, l2, r, [a, wp, wb, wt]),
         }
     }
 
@@ -339,30 +383,28 @@ impl BodySpeeds {
     /// K₂₂ = w_P λ² s² + w_b L2² + w_t L1² c², H₁ = E ρ − r s (w_b + w_t) g,
     /// H₂ = λ s ρ + (w_t L1 c − w_b L2) g. The test below checks them against the rows.
     ///
-    /// The one division waits on det K, the longest chain of a step's stages; so det K is a
-    /// quartic in c alone (s² = 1 − c²), with coefficients formed once in [`BodySpeeds::new`],
-    /// and evaluated by Estrin's scheme: three multiply-adds deep after c, not six.
+    /// K's entries and det K are polynomials in c alone (s² = 1 − c²), with coefficients formed
+    /// once ([`ClosedForm`]); det K is evaluated by Estrin's scheme, three multiply-adds deep
+    /// after c, not six, since the one division waits on it.
     #[inline(always)]
     pub fn accelerations(&self, theta_rad: f64, eta_dot: &Vector2<f64>, force: &Vector2<f64>) -> ([f64; 2], f64) {
-        let (l1, l2, r) = (self.l1, self.l2, self.r);
-        let (wp, wb, wt) = (self.trailer_spin_weight, self.base_yaw_weight, self.trailer_yaw_weight);
-        let lambda = self.l1_l2_over_r;
+        let (l1, l2, r, lambda) = (self.l1, self.l2, self.r, self.l1_l2_over_r);
+        let k = &self.closed;
         let (s, c) = crate::trig::sin_cos(theta_rad);
         let (u, w) = (eta_dot[0], eta_dot[1]);
+        let c2 = c * c;
         let d = l2 + l1 * c;
         let e = l1 + l2 * c;
-        let yaw_sum = wb + wt;
-        let k11 = self.base_spin_weight * d * d + wp * e * e + yaw_sum * (r * s) * (r * s);
-        let k12 = s * (wp * lambda * e + r * (wb * l2 - wt * l1 * c));
-        let k22 = wp * (lambda * s) * (lambda * s) + wb * l2 * l2 + wt * (l1 * c) * (l1 * c);
-        let rho = wp * w * ((l1 * l1 - l2 * l2) * s * u + lambda * e * w);
-        let g = -w * (r * e * u + l1 * l2 * s * w);
-        let h1 = e * rho - r * s * yaw_sum * g;
-        let h2 = lambda * s * rho + (wt * l1 * c - wb * l2) * g;
+        let k11 = (k.k11[0] + k.k11[1] * c) + k.k11[2] * c2;
+        let k12 = s * (k.k12[0] + k.k12[1] * c);
+        let k22 = k.k22[0] + k.k22[1] * c2;
+        let rho = w * (k.wp_l1_sq_minus_l2_sq * s * u + k.wp_lambda * e * w);
+        let g = -w * (r * e * u + k.l1_l2 * s * w);
+        let h1 = e * rho - k.r_yaw_sum * s * g;
+        let h2 = lambda * s * rho + (k.wt_l1 * c - k.wb_l2) * g;
         let d3 = d * d * d;
         let (r1, r2) = (d3 * force[0] - h1, d3 * force[1] - h2);
-        let [p0, p1, p2, p3, p4] = self.det_in_cos;
-        let c2 = c * c;
+        let [p0, p1, p2, p3, p4] = k.det;
         let det = (p0 + p1 * c) + c2 * ((p2 + p3 * c) + c2 * p4);
         let inv = (d * det).recip();
         let eta_ddot = [(k22 * r1 - k12 * r2) * inv, (k11 * r2 - k12 * r1) * inv];
