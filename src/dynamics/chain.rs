@@ -38,6 +38,10 @@ struct Joint<T: Number> {
     /// (The same shortcuts in RNEA's passes save 7 % of its instructions yet run 15-35 % slower
     /// in interleaved A/B runs, so RNEA, and the tape traced from it, use the general maps.)
     frame: Frame,
+    /// Some(k) when the joint axis is ±e_k in the body frame: then Sᵀ f and I S read one
+    /// component or column instead of forming products with the axis' zeros (CRBA's 21 of
+    /// them on r6, and RNEA's τ).
+    axis_along: Option<usize>,
 }
 
 /// The shape of a module's parent_from_body, fixed by its joint and placement.
@@ -56,16 +60,20 @@ impl Frame {
         if m.placement_rotation != Matrix3::identity() {
             return Frame::General;
         }
-        match m.kind {
-            JointKind::Translation => Frame::Translated,
-            JointKind::Rotation => {
-                let mut along = (0..3).filter(|&k| m.axis[k] != 0.0);
-                match (along.next(), along.next()) {
-                    (Some(k), None) => Frame::AboutAxis(k),
-                    _ => Frame::General,
-                }
-            }
+        match (m.kind, coordinate_axis(&m.axis)) {
+            (JointKind::Translation, _) => Frame::Translated,
+            (JointKind::Rotation, Some(k)) => Frame::AboutAxis(k),
+            (JointKind::Rotation, None) => Frame::General,
         }
+    }
+}
+
+/// Some(k) if `axis` has no non-zero component but the k-th.
+fn coordinate_axis(axis: &Vector3<f64>) -> Option<usize> {
+    let mut along = (0..3).filter(|&k| axis[k] != 0.0);
+    match (along.next(), along.next()) {
+        (Some(k), None) => Some(k),
+        _ => None,
     }
 }
 
@@ -159,6 +167,7 @@ impl<T: Number> Workspace<T> {
         let mut ws = Workspace::from_constants(&modules, chain.gravity_m_s2.map(T::constant));
         for (joint, m) in ws.joints.iter_mut().zip(&numbers) {
             joint.frame = Frame::of(m);
+            joint.axis_along = coordinate_axis(&m.axis);
         }
         ws
     }
@@ -182,7 +191,9 @@ impl<T: Number> Workspace<T> {
                     placement_axis: p * m.axis,
                     inertia: Inertia::from_com(m.mass_kg, m.com_m, m.inertia_kg_m2),
                     mass: m.mass_kg,
-                    frame: Frame::General, // known only from the numbers: see `Workspace::new`
+                    // known only from the numbers: see `Workspace::new`
+                    frame: Frame::General,
+                    axis_along: None,
                 }
             })
             .collect();
@@ -257,21 +268,53 @@ impl<T: Number> Joint<T> {
     /// Sᵀ f: the joint's share of a body force, a · n (rotation) or a · f (translation).
     #[inline]
     fn project(&self, f: &Force<T>) -> T {
-        match self.kind {
-            JointKind::Rotation => self.axis.dot(&f.angular),
-            JointKind::Translation => self.axis.dot(&f.linear),
+        let part = match self.kind {
+            JointKind::Rotation => &f.angular,
+            JointKind::Translation => &f.linear,
+        };
+        match self.axis_along {
+            Some(0) => self.axis.x * part.x,
+            Some(1) => self.axis.y * part.y,
+            Some(_) => self.axis.z * part.z,
+            None => self.axis.dot(part),
         }
     }
 
     /// I S for a spatial inertia I: (I_o a, −h × a) for a rotation, (h × a, m a) for a
-    /// translation.
+    /// translation; with a = a_k e_k, I_o a is a_k times column k of I_o and h × a has two
+    /// non-zero entries.
     #[inline]
     fn inertia_times_subspace(&self, i: &Inertia<T>) -> Force<T> {
+        match self.axis_along {
+            Some(0) => self.inertia_times_coordinate_axis::<0>(i),
+            Some(1) => self.inertia_times_coordinate_axis::<1>(i),
+            Some(_) => self.inertia_times_coordinate_axis::<2>(i),
+            None => match self.kind {
+                JointKind::Rotation => {
+                    Force { angular: i.rotational * self.axis, linear: -i.first_moment.cross(&self.axis) }
+                }
+                JointKind::Translation => {
+                    Force { angular: i.first_moment.cross(&self.axis), linear: self.axis * i.mass }
+                }
+            },
+        }
+    }
+
+    /// [`Joint::inertia_times_subspace`] for an axis a = a_K e_K.
+    #[inline(always)]
+    fn inertia_times_coordinate_axis<const K: usize>(&self, i: &Inertia<T>) -> Force<T> {
+        let (a, h) = (self.axis[K], &i.first_moment);
+        let (next, last) = ((K + 1) % 3, (K + 2) % 3);
+        let mut h_cross_axis = Vector3::zeros();
+        h_cross_axis[next] = h[last] * a;
+        h_cross_axis[last] = -(h[next] * a);
         match self.kind {
-            JointKind::Rotation => {
-                Force { angular: i.rotational * self.axis, linear: -i.first_moment.cross(&self.axis) }
+            JointKind::Rotation => Force { angular: i.rotational.column(K) * a, linear: -h_cross_axis },
+            JointKind::Translation => {
+                let mut linear = Vector3::zeros();
+                linear[K] = a * i.mass;
+                Force { angular: h_cross_axis, linear }
             }
-            JointKind::Translation => Force { angular: i.first_moment.cross(&self.axis), linear: self.axis * i.mass },
         }
     }
 
@@ -581,4 +624,44 @@ pub fn coriolis_matrix<'w, T: Number>(cw: &'w mut CoriolisWorkspace<T>, q: &[T],
         }
     }
     &cw.coriolis
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Sᵀ f and I S with the axis ±e_k read off (`axis_along`) equal the products with the full
+    /// axis to the bit (`==`, which also equates signed zeros), for both kinds, every axis and
+    /// both signs.
+    #[test]
+    fn coordinate_axis_shortcuts_equal_the_general_products_to_the_bit() {
+        let f = Force { angular: Vector3::new(-1.0, 0.4, 2.0), linear: Vector3::new(0.3, 0.2, -0.9) };
+        let inertia = Matrix3::new(0.5, 0.01, -0.02, 0.01, 0.4, 0.03, -0.02, 0.03, 0.3);
+        for kind in [JointKind::Rotation, JointKind::Translation] {
+            for k in 0..3 {
+                for sign in [1.0, -1.0] {
+                    let mut axis = Vector3::zeros();
+                    axis[k] = sign;
+                    let module = ModuleConstants {
+                        kind,
+                        axis,
+                        placement_rotation: Matrix3::identity(),
+                        placement_m: Vector3::new(0.1, -0.2, 0.3),
+                        mass_kg: 2.5,
+                        com_m: Vector3::new(0.05, -0.07, 0.11),
+                        inertia_kg_m2: inertia,
+                    };
+                    let general = Workspace::<f64>::from_constants(&[module], Vector3::zeros()).joints[0];
+                    let shortcut = Joint { axis_along: coordinate_axis(&axis), ..general };
+                    assert_eq!(shortcut.axis_along, Some(k));
+                    assert_eq!(shortcut.project(&f), general.project(&f), "{kind:?} axis {axis:?}");
+                    let (a, b) = (
+                        shortcut.inertia_times_subspace(&general.inertia),
+                        general.inertia_times_subspace(&general.inertia),
+                    );
+                    assert_eq!(a, b, "{kind:?} axis {axis:?}");
+                }
+            }
+        }
+    }
 }
