@@ -5,6 +5,11 @@
 //! the number of modules (2 to 64), and inverse dynamics along a 1000-sample task. Prints one
 //! `modyn/MODEL/ALGORITHM ns_per_call` line each, the anchors' format, and writes them to
 //! `target/modyn-bench/dynamics.txt`.
+//!
+//! For paired runs beside the anchors' binaries (`bench/pair_anchors.sh`), environment
+//! variables narrow a run to the anchors' models and shorten it: `MODYN_BENCH_MODEL` (one of
+//! trttr, trttrr, r6, exactly), `MODYN_BENCH_ONLY` (algorithms, comma-separated),
+//! `MODYN_BENCH_CALLS` and `MODYN_BENCH_REPS`. Nothing is written to `dynamics.txt` then.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -203,10 +208,19 @@ fn main() {
     let quick = !std::env::args().any(|a| a == "--bench");
     // `cargo bench --bench dynamics -- NAME` times only the models whose name contains NAME
     let only = std::env::args().skip(1).find(|a| !a.starts_with("--")).unwrap_or_default();
-    let (reps, calls) = if quick { (1, 100) } else { (7, 1_000_000) };
+    let env = |name: &str| std::env::var(name).ok();
+    let number = |name: &str, default: usize| env(name).map_or(default, |v| v.parse().expect("a whole number"));
+    let paired = env("MODYN_BENCH_MODEL");
+    let algorithms_wanted = env("MODYN_BENCH_ONLY");
+    let (reps, calls) =
+        if quick { (1, 100) } else { (number("MODYN_BENCH_REPS", 7), number("MODYN_BENCH_CALLS", 1_000_000)) };
     let mut lines = Vec::new();
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    for name in ["trttr", "trttrr", "r6"].into_iter().filter(|m| m.contains(only.as_str())) {
+    let models = ["trttr", "trttrr", "r6"].into_iter().filter(|m| match &paired {
+        Some(model) => m == model,
+        None => m.contains(only.as_str()),
+    });
+    for name in models {
         let (Model::Chain(chain), _) =
             modyn::model::load(&root.join(format!("models/{name}.toml"))).expect("shipped model")
         else {
@@ -214,10 +228,17 @@ fn main() {
         };
         let s = samples(&chain, 1000);
         let mut algs = algorithms(&chain, &s, false);
+        if let Some(wanted) = &algorithms_wanted {
+            algs.retain(|(alg, _)| wanted.split(',').any(|w| w == *alg));
+        }
         let names: Vec<&str> = algs.iter().map(|a| a.0).collect();
         for (alg, ns) in names.iter().zip(time(&mut algs, reps, calls)) {
             lines.push(format!("modyn/{name}/{alg} {ns:.1}"));
         }
+    }
+    if paired.is_some() {
+        print!("{}", lines.join("\n") + "\n");
+        return;
     }
     let growth = if "serial".contains(only.as_str()) { vec![2, 4, 8, 16, 32, 64] } else { vec![] };
     for n in growth {
