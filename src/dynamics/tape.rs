@@ -13,7 +13,7 @@
 //!
 //! The arithmetic is RNEA's own, operation for operation. Folding evaluates in f64 what the
 //! engine would, and the identities it applies (x + 0, x · 1, x · 0, −(−x), x − (−y), operand
-//! order of + and ·) are exact. The sines and cosines are `f64::sin_cos`, as in RNEA. So τ
+//! order of + and ·) are exact. The joints' sines and cosines are `trig::sin_cos`, as in RNEA. So τ
 //! equals [`rnea`] to the last bit, up to the sign of a zero, and a test holds it to `==`.
 //!
 //! Hand-written: the tape is the traced program itself, and no crate evaluates such a graph
