@@ -41,8 +41,9 @@ const C6: f64 = f64::from_bits(0xBDA8FAE9_BE8838D4); // -1.1359647557788195e-11
 /// Below this |x|, sin x = x and cos x = 1 in double precision (2⁻²⁷ √2, libm's threshold).
 const TINY: f64 = 1.053_671_212_772_350_9e-8;
 
-/// (sin x, cos x) for x in radians, as `libm::sincos` computes them (< 1 ulp), with the
-/// |x| ≤ π/4 case inline (see the module docs).
+/// (sin x, cos x) for x in radians, below one ulp from the true values as `libm::sincos`
+/// (within one ulp of it on |x| ≤ π/4, its very results beyond), the |x| ≤ π/4 case inline
+/// (see the module docs).
 #[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     let a = x.abs();

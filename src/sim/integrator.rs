@@ -344,7 +344,8 @@ pub(crate) trait Stages<const N: usize> {
     const ORDER: u32;
 
     /// A step of size `h` from (t, y), with k1 = f(t, y): the new state and the square of its
-    /// scaled error (accepted if ≤ 1), or `None` if a number came out NaN or infinite. Counts its evaluations.
+    /// scaled error (accepted if ≤ 1), or `None` if a number came out NaN or infinite. Counts
+    /// its evaluations.
     #[allow(clippy::too_many_arguments)]
     fn attempt<S: OdeSystem<N>>(
         &mut self,
