@@ -244,6 +244,7 @@ impl<const N: usize> Stages<N> for Dop853Stages<N> {
     type Step<'a> = Dop853Step<N>;
     const ORDER: u32 = 8;
 
+    #[inline(always)]
     fn attempt<S: OdeSystem<N>>(
         &mut self,
         system: &mut S,
@@ -312,6 +313,7 @@ impl<const N: usize> Stages<N> for Dop853Stages<N> {
         Some((y1, err_sq))
     }
 
+    #[inline(always)]
     fn accept<'a, S: OdeSystem<N>>(
         &'a mut self,
         system: &mut S,

@@ -116,6 +116,7 @@ impl<const N: usize> Stages<N> for Dopri5Stages<N> {
     type Step<'a> = Dopri5Step<'a, N>;
     const ORDER: u32 = 5;
 
+    #[inline(always)]
     fn attempt<S: OdeSystem<N>>(
         &mut self,
         system: &mut S,
@@ -146,6 +147,7 @@ impl<const N: usize> Stages<N> for Dopri5Stages<N> {
         (err_sq.is_finite() && y1.sum().is_finite()).then_some((y1, err_sq))
     }
 
+    #[inline(always)]
     fn accept<'a, S: OdeSystem<N>>(
         &'a mut self,
         _: &mut S,
@@ -226,6 +228,52 @@ mod tests {
         // dense output is 4th order, so somewhat less accurate than the steps, never wildly
         assert!(d6 < 1e-4 && d9 < 1e-7, "{d6} {d9}");
         assert_eq!(s6.rhs_evaluations, 6 * (s6.accepted_steps + s6.rejected_steps) + 2);
+    }
+
+    /// The AVX copy of the adaptive loop (which `integrate` runs on this machine if it has AVX)
+    /// gives the SSE2 copy's bits: steps, final state and dense output, on case 2 of seed 001
+    /// (sine and cosine, a division, 1500 steps with rejections).
+    #[test]
+    fn avx_and_sse2_loops_give_the_same_bits() {
+        use crate::model::file::builtin;
+        use crate::sim::integrator::drive_sse2;
+        use crate::sim::vehicle::{STATE_LEN, VehicleOde};
+        let v = builtin::articulated_inspection();
+        let s = crate::sim::scenario::builtin::case(2, &v).unwrap();
+        let i = &s.initial;
+        let y0 = SVector::from([
+            i.phi_b_rad,
+            i.theta_rad,
+            i.phi_b_dot_rad_s,
+            i.theta_dot_rad_s,
+            i.x_m,
+            i.y_m,
+            i.psi_rad,
+            0.0,
+        ]);
+        let run = |baseline: bool| {
+            let mut ode = VehicleOde::new(&v, &s.inputs);
+            let mut dense = Vec::new();
+            let observer = |step: &dyn DenseOutput<STATE_LEN>| dense.push(step.eval(0.5 * (step.t0() + step.t1())));
+            let (end, stats) = if baseline {
+                let limits = Limits { tolerances: s.tolerances, max_step_s: None, max_steps: 10_000_000 };
+                let control = StepControl::new(EXPO, BETA, SAFETY, FAC_MIN, FAC_MAX);
+                let mut stages = Dopri5Stages { k: [SVector::zeros(); 6] };
+                drive_sse2(&mut stages, control, limits, &mut ode, 0.0, y0, s.t_end_s, &NoEvent, observer)
+            } else {
+                Dopri5::new(s.tolerances).integrate(&mut ode, 0.0, y0, s.t_end_s, &NoEvent, observer)
+            }
+            .unwrap();
+            let Ending::End { y } = end else { panic!("no event here") };
+            (y, stats, dense)
+        };
+        let (sse2, avx) = (run(true), run(false));
+        assert_eq!((sse2.1.accepted_steps, sse2.1.rejected_steps), (avx.1.accepted_steps, avx.1.rejected_steps));
+        assert!(sse2.1.rejected_steps > 100);
+        let bits =
+            |ys: &[SVector<f64, STATE_LEN>]| ys.iter().flat_map(|y| y.iter().map(|x| x.to_bits())).collect::<Vec<_>>();
+        assert_eq!(bits(&[sse2.0]), bits(&[avx.0]));
+        assert_eq!(bits(&sse2.2), bits(&avx.2));
     }
 
     /// g = x: the oscillator's x = cos t first crosses zero at π/2.

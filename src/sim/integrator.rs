@@ -12,6 +12,7 @@ use nalgebra::SVector;
 
 pub use super::dop853::Dop853;
 pub use super::dopri5::Dopri5;
+pub(crate) use super::step_control::StepControl;
 
 /// dy/dt = f(t, y) for a state of N components.
 pub trait OdeSystem<const N: usize> {
@@ -219,72 +220,6 @@ fn locate_event<const N: usize, E: Event<N>>(step: &dyn DenseOutput<N>, event: &
     if ga.abs() < gb.abs() { a } else { b }
 }
 
-/// Hairer's step-size control, shared by the methods. After an accepted step
-/// h_new = h safety err_old^β / err^expo, kept within [fac_min, fac_max] · h and not above h
-/// right after a rejection (β > 0 is Lund's stabilisation); after a rejection
-/// h_new = h max(safety / err^expo, fac_min); after non-finite numbers h_new = fac_min h.
-///
-/// It takes the *square* of the scaled error, err² (what the methods compute before a square
-/// root), and multiplies rather than divides: each root or division saved shortens every step,
-/// since the next step's first stage waits on h_new.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct StepControl {
-    /// expo / 2, the exponent of err².
-    half_expo: f64,
-    beta: f64,
-    safety: f64,
-    fac_min: f64,
-    fac_max: f64,
-    /// β ln(err_old) of the last accepted step (err_old at least 1e-4).
-    beta_ln_err_old: f64,
-    last_rejected: bool,
-}
-
-impl StepControl {
-    /// A controller with exponent `expo` (1 / order − 0.75 β for Hairer's codes), stabilisation
-    /// `beta`, `safety` factor and step ratio limits.
-    pub(crate) fn new(expo: f64, beta: f64, safety: f64, fac_min: f64, fac_max: f64) -> StepControl {
-        StepControl {
-            half_expo: 0.5 * expo,
-            beta,
-            safety,
-            fac_min,
-            fac_max,
-            beta_ln_err_old: beta * 1e-4f64.ln(),
-            last_rejected: false,
-        }
-    }
-
-    /// The next step size after accepting step `h` with squared scaled error `err_sq` ≤ 1.
-    pub(crate) fn accepted(&mut self, err_sq: f64, h: f64) -> f64 {
-        // err_old^β / err^expo as one exponential of logarithms (each `powf` or `exp` costs about
-        // as much as a right-hand side)
-        let ln_err_sq = err_sq.ln();
-        let fac =
-            (self.safety * (self.beta_ln_err_old - self.half_expo * ln_err_sq).exp()).clamp(self.fac_min, self.fac_max);
-        self.beta_ln_err_old = self.beta * (0.5 * ln_err_sq).max(1e-4f64.ln());
-        let h_new = h * fac;
-        let h_new = if self.last_rejected { h_new.min(h) } else { h_new };
-        self.last_rejected = false;
-        h_new
-    }
-
-    /// The retry after rejecting step `h` with squared scaled error `err_sq` > 1.
-    pub(crate) fn rejected(&mut self, err_sq: f64, h: f64) -> f64 {
-        self.last_rejected = true;
-        h * (self.safety / err_sq.powf(self.half_expo)).max(self.fac_min)
-    }
-
-    /// The retry after a step that produced NaN or infinity, or `NonFinite` once that retry
-    /// would be below what time `t` can resolve.
-    pub(crate) fn failed(&mut self, t: f64, h: f64, stats: &mut Stats) -> Result<f64, IntegrationError> {
-        self.last_rejected = true;
-        stats.rejected_steps += 1;
-        let h = h * self.fac_min;
-        if h < 10.0 * f64::EPSILON * t.abs().max(1e-300) { Err(IntegrationError::NonFinite { t_s: t }) } else { Ok(h) }
-    }
-}
-
 /// A step's dense output cut short at an event.
 struct Truncated<'a, D> {
     step: &'a D,
@@ -385,8 +320,89 @@ pub(crate) struct Limits {
 /// The adaptive loop of Hairer's codes, for any [`Stages`]: initial step, the last step cut to
 /// end on `t_end`, rejection and retry under `control`, NaN and infinity treated as a failed
 /// step, dense output and the terminal event after every accepted step, FSAL.
+///
+/// On a CPU with AVX the loop runs compiled for it ([`drive_avx`]), the stages and the
+/// right-hand side inlined into it; elsewhere as SSE2 code.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn drive<M, S, E, O, const N: usize>(
+    method: &mut M,
+    control: StepControl,
+    limits: Limits,
+    system: &mut S,
+    t0: f64,
+    y0: SVector<f64, N>,
+    t_end: f64,
+    event: &E,
+    observer: O,
+) -> Result<(Ending<N>, Stats), IntegrationError>
+where
+    M: Stages<N>,
+    S: OdeSystem<N>,
+    E: Event<N>,
+    O: FnMut(&dyn DenseOutput<N>),
+{
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: the CPU has AVX (just checked), all `drive_avx` requires
+        return unsafe { drive_avx(method, control, limits, system, t0, y0, t_end, event, observer) };
+    }
+    drive_loop(method, control, limits, system, t0, y0, t_end, event, observer)
+}
+
+/// [`drive_loop`] compiled for AVX. Its three-operand instructions spare most of the register
+/// copies that SSE2's two-operand ones need around every stage (case 2 of seed 001: about 8 %
+/// faster). Rust fuses no multiply with an add, so the results are the same bits as SSE2's.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+#[allow(clippy::too_many_arguments)]
+fn drive_avx<M, S, E, O, const N: usize>(
+    method: &mut M,
+    control: StepControl,
+    limits: Limits,
+    system: &mut S,
+    t0: f64,
+    y0: SVector<f64, N>,
+    t_end: f64,
+    event: &E,
+    observer: O,
+) -> Result<(Ending<N>, Stats), IntegrationError>
+where
+    M: Stages<N>,
+    S: OdeSystem<N>,
+    E: Event<N>,
+    O: FnMut(&dyn DenseOutput<N>),
+{
+    drive_loop(method, control, limits, system, t0, y0, t_end, event, observer)
+}
+
+/// [`drive_loop`] as SSE2 code whatever the CPU, for the tests that hold the AVX copy to its
+/// bits.
+#[cfg(test)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn drive_sse2<M, S, E, O, const N: usize>(
+    method: &mut M,
+    control: StepControl,
+    limits: Limits,
+    system: &mut S,
+    t0: f64,
+    y0: SVector<f64, N>,
+    t_end: f64,
+    event: &E,
+    observer: O,
+) -> Result<(Ending<N>, Stats), IntegrationError>
+where
+    M: Stages<N>,
+    S: OdeSystem<N>,
+    E: Event<N>,
+    O: FnMut(&dyn DenseOutput<N>),
+{
+    drive_loop(method, control, limits, system, t0, y0, t_end, event, observer)
+}
+
+/// The body of [`drive`], inlined into each instruction set's copy.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn drive_loop<M, S, E, O, const N: usize>(
     method: &mut M,
     mut control: StepControl,
     limits: Limits,

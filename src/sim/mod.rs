@@ -8,5 +8,6 @@ pub mod inputs;
 pub mod integrator;
 pub mod inverse;
 pub mod scenario;
+mod step_control;
 pub mod task;
 pub mod vehicle;
