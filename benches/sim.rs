@@ -3,7 +3,9 @@
 //!
 //! Besides criterion's report, prints the integrator's statistics, the accuracy against a
 //! tight-tolerance reference, and a median over repetitions, and writes them to
-//! `target/modyn-bench/case2.json` for `bench/compare_scipy.sh`, which puts SciPy beside it.
+//! `target/modyn-bench/case2.json` for `bench/compare_scipy.sh`, which puts SciPy beside it
+//! (`bench/pair_scipy.sh` in alternating rounds; with `MODYN_BENCH_SUMMARY_ONLY` set, only that
+//! summary runs).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -138,6 +140,10 @@ fn main() {
     // `cargo test --benches` runs this with `--bench` absent: keep that quick.
     if std::env::args().any(|a| a == "--bench") {
         summary();
+        // bench/pair_scipy.sh wants the summary alone, round after round
+        if std::env::var_os("MODYN_BENCH_SUMMARY_ONLY").is_some() {
+            return;
+        }
     }
     sim();
     Criterion::default().configure_from_args().final_summary();
