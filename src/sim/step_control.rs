@@ -1,16 +1,16 @@
 //! Hairer's step-size control, shared by the Runge–Kutta methods, with the powers of the error
 //! it needs evaluated inline.
 //!
-//! The controller's err^−expo · err_old^β is one exponential of logarithms per step. With the
-//! C library's `log` and `exp` those two calls were about a tenth of a case-2 simulation's time:
-//! the next step's first stage waits on h_new, so their latency (and `pow`'s, after a
-//! rejection) lengthens every step. No crate offers an inlinable f64 log2 / exp2 of bounded
-//! error (`libm`'s are calls like the C library's; the fast-math crates are f32 or 1e-3
-//! accurate), so [`log2`] and [`exp2`] here are exponent-bit splits with short polynomials:
-//! ≤ 5e-8 absolute error in log2 and ≤ 3e-9 relative in exp2, hence a step factor within
-//! about 6e-9 of the exact one — a millionth of what the safety factor 0.9 already gives away,
-//! and rounding to an integer is done by the 1.5·2⁵² trick, since without SSE4.1 `f64::round`
-//! is itself a call.
+//! The controller's err^−expo · err_old^β is one exponential of logarithms per step, and a
+//! rejection needs one power. With the C library's `log`, `exp` and `pow` those calls held about
+//! a tenth of a case-2 simulation's profile samples, though the out-of-order core hides most of
+//! their latency: inline, the simulation needs 2.3 % fewer instructions and runs 1-2 % faster.
+//! No crate offers an inlinable f64 log2 / exp2 of bounded error (`libm`'s are calls like the C
+//! library's; `fast-math`'s are f32 and good to about 1e-2), so [`log2`] and [`exp2`] here are
+//! exponent-bit splits with short polynomials: ≤ 5e-8 absolute error in log2 and ≤ 3e-9
+//! relative in exp2, hence a step factor within about 6e-9 of the exact one (against the 10 %
+//! that the safety factor 0.9 gives away; case 2 takes the same steps). Rounding to an
+//! integer is done by the 1.5·2⁵² trick, since without SSE4.1 `f64::round` is itself a call.
 
 use super::integrator::{IntegrationError, Stats};
 
