@@ -236,7 +236,7 @@ mod tests {
     #[test]
     fn avx_and_sse2_loops_give_the_same_bits() {
         use crate::model::file::builtin;
-        use crate::sim::integrator::drive_sse2;
+        use crate::sim::integrator::drive_loop;
         use crate::sim::vehicle::{STATE_LEN, VehicleOde};
         let v = builtin::articulated_inspection();
         let s = crate::sim::scenario::builtin::case(2, &v).unwrap();
@@ -259,7 +259,7 @@ mod tests {
                 let limits = Limits { tolerances: s.tolerances, max_step_s: None, max_steps: 10_000_000 };
                 let control = StepControl::new(EXPO, BETA, SAFETY, FAC_MIN, FAC_MAX);
                 let mut stages = Dopri5Stages { k: [SVector::zeros(); 6] };
-                drive_sse2(&mut stages, control, limits, &mut ode, 0.0, y0, s.t_end_s, &NoEvent, observer)
+                drive_loop(&mut stages, control, limits, &mut ode, 0.0, y0, s.t_end_s, &NoEvent, observer)
             } else {
                 Dopri5::new(s.tolerances).integrate(&mut ode, 0.0, y0, s.t_end_s, &NoEvent, observer)
             }

@@ -376,34 +376,11 @@ where
     drive_loop(method, control, limits, system, t0, y0, t_end, event, observer)
 }
 
-/// [`drive_loop`] as SSE2 code whatever the CPU, for the tests that hold the AVX copy to its
-/// bits.
-#[cfg(test)]
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn drive_sse2<M, S, E, O, const N: usize>(
-    method: &mut M,
-    control: StepControl,
-    limits: Limits,
-    system: &mut S,
-    t0: f64,
-    y0: SVector<f64, N>,
-    t_end: f64,
-    event: &E,
-    observer: O,
-) -> Result<(Ending<N>, Stats), IntegrationError>
-where
-    M: Stages<N>,
-    S: OdeSystem<N>,
-    E: Event<N>,
-    O: FnMut(&dyn DenseOutput<N>),
-{
-    drive_loop(method, control, limits, system, t0, y0, t_end, event, observer)
-}
-
-/// The body of [`drive`], inlined into each instruction set's copy.
+/// The body of [`drive`], inlined into each instruction set's copy (SSE2 code where the caller
+/// is, as in the test that holds the AVX copy to its bits).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn drive_loop<M, S, E, O, const N: usize>(
+pub(crate) fn drive_loop<M, S, E, O, const N: usize>(
     method: &mut M,
     mut control: StepControl,
     limits: Limits,
