@@ -1,6 +1,6 @@
 //! Adaptive explicit Runge–Kutta integration with dense output and a terminal event: the
 //! [`Integrator`] trait the simulator uses, and what every method shares (error norm, event
-//! location). Methods: [`Dopri5`] (Dormand–Prince 5(4), MATLAB's ode45 and SciPy's RK45) and
+//! location, the adaptive loop; step-size control in `step_control`). Methods: [`Dopri5`] (Dormand–Prince 5(4), MATLAB's ode45 and SciPy's RK45) and
 //! [`Dop853`] (Dormand–Prince 8(5,3)); [`Solver`] picks one at run time.
 //!
 //! Written here rather than taken from a crate: the candidates either lag on nalgebra
