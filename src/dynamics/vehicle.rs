@@ -384,7 +384,7 @@ impl BodySpeeds {
     /// H₂ = λ s ρ + (w_t L1 c − w_b L2) g. The test below checks them against the rows.
     ///
     /// K's entries and det K are polynomials in c alone (s² = 1 − c²), with coefficients formed
-    /// once ([`ClosedForm`]); det K is evaluated by Estrin's scheme, three multiply-adds deep
+    /// once (`ClosedForm`); det K is evaluated by Estrin's scheme, three multiply-adds deep
     /// after c, not six, since the one division waits on it.
     #[inline(always)]
     pub fn accelerations(&self, theta_rad: f64, eta_dot: &Vector2<f64>, force: &Vector2<f64>) -> ([f64; 2], f64) {
