@@ -351,7 +351,7 @@ where
 
 /// [`drive_loop`] compiled for AVX. Its three-operand instructions spare most of the register
 /// copies that SSE2's two-operand ones need around every stage (case 2 of seed 001: 17 % fewer
-/// instructions, 4-12 % faster). Rust fuses no multiply with an add, so the results are the same
+/// instructions, 1-9 % faster). Rust fuses no multiply with an add, so the results are the same
 /// bits as SSE2's.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
