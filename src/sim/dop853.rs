@@ -8,8 +8,8 @@
 use nalgebra::SVector;
 
 use super::integrator::{
-    DenseOutput, Ending, Event, IntegrationError, Integrator, Limits, OdeSystem, Run, Stages, Stats, StepControl,
-    Tolerances, mean_square_error,
+    DenseOutput, Ending, Event, IntegrationError, Integrator, Limits, OdeSystem, Stages, Stats, StepControl,
+    Tolerances, drive, mean_square_error,
 };
 use tableau::*;
 
@@ -456,7 +456,7 @@ impl<const N: usize> Integrator<N> for Dop853 {
         // h_new = h / (err^(1/8) / safety), within the factor limits
         let control = StepControl::new(EXPO, 0.0, SAFETY, FAC_MIN, FAC_MAX);
         let mut stages = Dop853Stages { k: [SVector::zeros(); 11] };
-        Run { method: &mut stages, control, limits, system, t0, y0, t_end, event, observer }.drive()
+        drive(&mut stages, control, limits, system, t0, y0, t_end, event, observer)
     }
 }
 

@@ -5,8 +5,8 @@
 use nalgebra::SVector;
 
 use super::integrator::{
-    DenseOutput, Ending, Event, IntegrationError, Integrator, Limits, OdeSystem, Run, Stages, Stats, StepControl,
-    Tolerances, mean_square_error,
+    DenseOutput, Ending, Event, IntegrationError, Integrator, Limits, OdeSystem, Stages, Stats, StepControl,
+    Tolerances, drive, mean_square_error,
 };
 
 /// Dormand–Prince 5(4), FSAL, with dense output (see the module docs).
@@ -181,7 +181,7 @@ impl<const N: usize> Integrator<N> for Dopri5 {
         let limits = Limits { tolerances: self.tolerances, max_step_s: self.max_step_s, max_steps: self.max_steps };
         let control = StepControl::new(EXPO, BETA, SAFETY, FAC_MIN, FAC_MAX);
         let mut stages = Dopri5Stages { k: [SVector::zeros(); 6] };
-        Run { method: &mut stages, control, limits, system, t0, y0, t_end, event, observer }.drive()
+        drive(&mut stages, control, limits, system, t0, y0, t_end, event, observer)
     }
 }
 
@@ -236,6 +236,7 @@ mod tests {
     #[test]
     fn avx_and_sse2_loops_give_the_same_bits() {
         use crate::model::file::builtin;
+        use crate::sim::integrator::drive_loop;
         use crate::sim::vehicle::{STATE_LEN, VehicleOde};
         let v = builtin::articulated_inspection();
         let s = crate::sim::scenario::builtin::case(2, &v).unwrap();
@@ -258,18 +259,7 @@ mod tests {
                 let limits = Limits { tolerances: s.tolerances, max_step_s: None, max_steps: 10_000_000 };
                 let control = StepControl::new(EXPO, BETA, SAFETY, FAC_MIN, FAC_MAX);
                 let mut stages = Dopri5Stages { k: [SVector::zeros(); 6] };
-                Run {
-                    method: &mut stages,
-                    control,
-                    limits,
-                    system: &mut ode,
-                    t0: 0.0,
-                    y0,
-                    t_end: s.t_end_s,
-                    event: &NoEvent,
-                    observer,
-                }
-                .drive_loop()
+                drive_loop(&mut stages, control, limits, &mut ode, 0.0, y0, s.t_end_s, &NoEvent, observer)
             } else {
                 Dopri5::new(s.tolerances).integrate(&mut ode, 0.0, y0, s.t_end_s, &NoEvent, observer)
             }

@@ -266,7 +266,7 @@ where
     None
 }
 
-/// The stages of one explicit Runge–Kutta pair, as the adaptive loop [`Run::drive`] shared by
+/// The stages of one explicit Runge–Kutta pair, as the adaptive driver [`drive`] shared by
 /// [`Dopri5`] and [`Dop853`] calls them. The method keeps its stage derivatives between
 /// [`attempt`](Stages::attempt) and [`accept`](Stages::accept).
 pub(crate) trait Stages<const N: usize> {
@@ -317,109 +317,137 @@ pub(crate) struct Limits {
     pub(crate) max_steps: u64,
 }
 
-/// One integration as the adaptive loop of Hairer's codes runs it ([`Run::drive`]): the method's
-/// stages, its step-size control and limits, and the problem.
-pub(crate) struct Run<'a, M, S, E, O, const N: usize> {
-    pub(crate) method: &'a mut M,
-    pub(crate) control: StepControl,
-    pub(crate) limits: Limits,
-    pub(crate) system: &'a mut S,
-    pub(crate) t0: f64,
-    pub(crate) y0: SVector<f64, N>,
-    pub(crate) t_end: f64,
-    pub(crate) event: &'a E,
-    pub(crate) observer: O,
-}
-
-impl<M, S, E, O, const N: usize> Run<'_, M, S, E, O, N>
+/// The adaptive loop of Hairer's codes, for any [`Stages`]: initial step, the last step cut to
+/// end on `t_end`, rejection and retry under `control`, NaN and infinity treated as a failed
+/// step, dense output and the terminal event after every accepted step, FSAL.
+///
+/// On a CPU with AVX the loop runs compiled for it ([`drive_avx`]), the stages and the
+/// right-hand side inlined into it; elsewhere as SSE2 code.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn drive<M, S, E, O, const N: usize>(
+    method: &mut M,
+    control: StepControl,
+    limits: Limits,
+    system: &mut S,
+    t0: f64,
+    y0: SVector<f64, N>,
+    t_end: f64,
+    event: &E,
+    observer: O,
+) -> Result<(Ending<N>, Stats), IntegrationError>
 where
     M: Stages<N>,
     S: OdeSystem<N>,
     E: Event<N>,
     O: FnMut(&dyn DenseOutput<N>),
 {
-    /// The adaptive loop, for any [`Stages`]: initial step, the last step cut to end on `t_end`,
-    /// rejection and retry under `control`, NaN and infinity treated as a failed step, dense
-    /// output and the terminal event after every accepted step, FSAL.
-    ///
-    /// On a CPU with AVX the loop runs compiled for it ([`Run::drive_avx`]), the stages and the
-    /// right-hand side inlined into it; elsewhere as SSE2 code.
-    pub(crate) fn drive(self) -> Result<(Ending<N>, Stats), IntegrationError> {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx") {
-            // SAFETY: the CPU has AVX (just checked), all `drive_avx` requires
-            return unsafe { self.drive_avx() };
-        }
-        self.drive_loop()
-    }
-
-    /// [`Run::drive_loop`] compiled for AVX. Its three-operand instructions spare most of the
-    /// register copies that SSE2's two-operand ones need around every stage (case 2 of seed 001:
-    /// 13 % fewer instructions, 1-9 % faster). Rust fuses no multiply with an add, so the results
-    /// are the same bits as SSE2's.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx")]
-    fn drive_avx(self) -> Result<(Ending<N>, Stats), IntegrationError> {
-        self.drive_loop()
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: the CPU has AVX (just checked), all `drive_avx` requires
+        return unsafe { drive_avx(method, control, limits, system, t0, y0, t_end, event, observer) };
     }
+    drive_loop(method, control, limits, system, t0, y0, t_end, event, observer)
+}
 
-    /// The body of [`Run::drive`], inlined into each instruction set's copy (SSE2 code where the
-    /// caller is, as in the test that holds the AVX copy to its bits).
-    #[inline(always)]
-    pub(crate) fn drive_loop(self) -> Result<(Ending<N>, Stats), IntegrationError> {
-        let Run { method, mut control, limits, system, t0, y0, t_end, event, mut observer } = self;
-        let tol = limits.tolerances;
-        let mut stats = Stats::default();
-        let h_max = limits.max_step_s.unwrap_or(t_end - t0).min(t_end - t0);
-        let (mut t, mut y) = (t0, y0);
-        let mut k1 = system.rhs(t, &y);
-        stats.rhs_evaluations += 1;
-        if !k1.iter().all(|x| x.is_finite()) {
-            return Err(IntegrationError::NonFinite { t_s: t });
+/// [`drive_loop`] compiled for AVX. Its three-operand instructions spare most of the register
+/// copies that SSE2's two-operand ones need around every stage (case 2 of seed 001: 17 % fewer
+/// instructions, 1-9 % faster). Rust fuses no multiply with an add, so the results are the same
+/// bits as SSE2's.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+#[allow(clippy::too_many_arguments)]
+fn drive_avx<M, S, E, O, const N: usize>(
+    method: &mut M,
+    control: StepControl,
+    limits: Limits,
+    system: &mut S,
+    t0: f64,
+    y0: SVector<f64, N>,
+    t_end: f64,
+    event: &E,
+    observer: O,
+) -> Result<(Ending<N>, Stats), IntegrationError>
+where
+    M: Stages<N>,
+    S: OdeSystem<N>,
+    E: Event<N>,
+    O: FnMut(&dyn DenseOutput<N>),
+{
+    drive_loop(method, control, limits, system, t0, y0, t_end, event, observer)
+}
+
+/// The body of [`drive`], inlined into each instruction set's copy (SSE2 code where the caller
+/// is, as in the test that holds the AVX copy to its bits).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn drive_loop<M, S, E, O, const N: usize>(
+    method: &mut M,
+    mut control: StepControl,
+    limits: Limits,
+    system: &mut S,
+    t0: f64,
+    y0: SVector<f64, N>,
+    t_end: f64,
+    event: &E,
+    mut observer: O,
+) -> Result<(Ending<N>, Stats), IntegrationError>
+where
+    M: Stages<N>,
+    S: OdeSystem<N>,
+    E: Event<N>,
+    O: FnMut(&dyn DenseOutput<N>),
+{
+    let tol = limits.tolerances;
+    let mut stats = Stats::default();
+    let h_max = limits.max_step_s.unwrap_or(t_end - t0).min(t_end - t0);
+    let (mut t, mut y) = (t0, y0);
+    let mut k1 = system.rhs(t, &y);
+    stats.rhs_evaluations += 1;
+    if !k1.iter().all(|x| x.is_finite()) {
+        return Err(IntegrationError::NonFinite { t_s: t });
+    }
+    let mut g_prev = event.value(t, &y);
+    let mut h = initial_step(system, t, &y, &k1, h_max, tol, M::ORDER);
+    stats.rhs_evaluations += 1;
+    loop {
+        if stats.accepted_steps + stats.rejected_steps >= limits.max_steps {
+            return Err(IntegrationError::TooManySteps { t_s: t, steps: limits.max_steps });
         }
-        let mut g_prev = event.value(t, &y);
-        let mut h = initial_step(system, t, &y, &k1, h_max, tol, M::ORDER);
-        stats.rhs_evaluations += 1;
-        loop {
-            if stats.accepted_steps + stats.rejected_steps >= limits.max_steps {
-                return Err(IntegrationError::TooManySteps { t_s: t, steps: limits.max_steps });
-            }
-            if h < 10.0 * f64::EPSILON * t.abs().max(1e-300) {
-                return Err(IntegrationError::StepSizeUnderflow { t_s: t, h_s: h });
-            }
-            let last = t + 1.01 * h >= t_end;
-            if last {
-                h = t_end - t;
-            }
-            let Some((y1, err_sq)) = method.attempt(system, t, &y, &k1, h, tol, &mut stats) else {
+        if h < 10.0 * f64::EPSILON * t.abs().max(1e-300) {
+            return Err(IntegrationError::StepSizeUnderflow { t_s: t, h_s: h });
+        }
+        let last = t + 1.01 * h >= t_end;
+        if last {
+            h = t_end - t;
+        }
+        let Some((y1, err_sq)) = method.attempt(system, t, &y, &k1, h, tol, &mut stats) else {
+            h = control.failed(t, h, &mut stats)?;
+            continue;
+        };
+        if err_sq > 1.0 {
+            stats.rejected_steps += 1;
+            h = control.rejected(err_sq, h);
+            continue;
+        }
+        let k_next = {
+            let Some((step, k_next)) = method.accept(system, t, &y, &y1, &k1, h, &mut stats) else {
                 h = control.failed(t, h, &mut stats)?;
                 continue;
             };
-            if err_sq > 1.0 {
-                stats.rejected_steps += 1;
-                h = control.rejected(err_sq, h);
-                continue;
+            stats.accepted_steps += 1;
+            if let Some(ending) = accept_step(&step, &y1, event, &mut g_prev, &mut observer) {
+                return Ok((ending, stats));
             }
-            let k_next = {
-                let Some((step, k_next)) = method.accept(system, t, &y, &y1, &k1, h, &mut stats) else {
-                    h = control.failed(t, h, &mut stats)?;
-                    continue;
-                };
-                stats.accepted_steps += 1;
-                if let Some(ending) = accept_step(&step, &y1, event, &mut g_prev, &mut observer) {
-                    return Ok((ending, stats));
-                }
-                k_next
-            };
-            let h_new = control.accepted(err_sq, h);
-            t += h;
-            y = y1;
-            k1 = k_next;
-            if last {
-                return Ok((Ending::End { y }, stats));
-            }
-            h = h_new.min(h_max);
+            k_next
+        };
+        let h_new = control.accepted(err_sq, h);
+        t += h;
+        y = y1;
+        k1 = k_next;
+        if last {
+            return Ok((Ending::End { y }, stats));
         }
+        h = h_new.min(h_max);
     }
 }
 
