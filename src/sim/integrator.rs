@@ -353,6 +353,10 @@ where
 /// copies that SSE2's two-operand ones need around every stage (case 2 of seed 001: 17 % fewer
 /// instructions, 1-9 % faster). Rust fuses no multiply with an add, so the results are the same
 /// bits as SSE2's.
+///
+/// It takes the references as arguments, as [`drive`] and [`drive_loop`] do, rather than one
+/// struct of them: as fields they lose the compiler's knowledge that `system` aliases nothing,
+/// and the loop then reloads the right-hand side's constants (4 % more instructions, tried).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
 #[allow(clippy::too_many_arguments)]
