@@ -355,8 +355,9 @@ where
 /// bits as SSE2's.
 ///
 /// It takes the references as arguments, as [`drive`] and [`drive_loop`] do, rather than one
-/// struct of them: as fields they lose the compiler's knowledge that `system` aliases nothing,
-/// and the loop then reloads the right-hand side's constants (4 % more instructions, tried).
+/// struct of them: that was tried and took 4 % more instructions in the right-hand side, most
+/// likely because references read from fields lose the compiler's knowledge that `system`
+/// aliases nothing.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
 #[allow(clippy::too_many_arguments)]
