@@ -113,7 +113,7 @@ fn summary() {
     let mut out = serde_json::Map::new();
     for mode in [WheelEnergy::Inertia, WheelEnergy::Appendix] {
         let (v, s) = setup(mode);
-        let name = serde_json::to_value(mode).expect("serializes").as_str().unwrap_or_default().to_string();
+        let name = mode.key().to_string();
         let (reference, _) = integrate(&v, &s, Tolerances { rtol: 1e-12, atol: 1e-14 });
         let mut methods = serde_json::Map::new();
         methods.insert("dopri5".into(), measure("dopri5", &name, &mut Dopri5::new(s.tolerances), &v, &s, &reference));

@@ -19,6 +19,14 @@ pub enum OutputError {
         /// What the OS said.
         source: std::io::Error,
     },
+    /// A directory on the way to the destination is an existing file.
+    #[error("cannot write {path}: {file} is a file, not a directory")]
+    NotADirectory {
+        /// The destination.
+        path: PathBuf,
+        /// The file in the way.
+        file: PathBuf,
+    },
     /// The destination is one of the files the command reads.
     #[error("refusing to write {path}: it is an input of this command")]
     WouldOverwriteInput {
@@ -34,7 +42,12 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
     };
-    fs::create_dir_all(dir).map_err(io_err)?;
+    if let Err(source) = fs::create_dir_all(dir) {
+        return Err(match dir.ancestors().find(|a| a.is_file()) {
+            Some(file) => OutputError::NotADirectory { path: path.to_path_buf(), file: file.to_path_buf() },
+            None => io_err(source),
+        });
+    }
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
     let result = (|| {
@@ -75,6 +88,17 @@ mod tests {
         assert_eq!(fs::read_to_string(&p).unwrap(), "two");
         let names: Vec<_> = fs::read_dir(p.parent().unwrap()).unwrap().collect();
         assert_eq!(names.len(), 1);
+    }
+
+    #[test]
+    fn a_file_where_a_directory_should_be_is_named() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("notes.txt");
+        fs::write(&file, "keep").unwrap();
+        let err = write_atomic(&file.join("sub/case4.csv"), b"x").unwrap_err();
+        assert!(matches!(&err, OutputError::NotADirectory { file: f, .. } if *f == file), "{err}");
+        assert!(err.to_string().contains("is a file, not a directory"), "{err}");
+        assert_eq!(fs::read_to_string(&file).unwrap(), "keep");
     }
 
     #[test]

@@ -97,6 +97,30 @@ impl SourceFile {
         SourceFile { path: path.into(), text: text.into() }
     }
 
+    /// The name of what this file describes, which outputs are named after (`{name}.csv`):
+    /// the file's `name` key, checked to be a plain file name, or else the file's stem (or
+    /// `fallback` if the path has none).
+    pub fn output_name(&self, name: Option<toml::Spanned<String>>, fallback: &str) -> Result<String, InputError> {
+        let Some(name) = name else {
+            return Ok(self.path.file_stem().map_or_else(|| fallback.into(), |s| s.to_string_lossy().into_owned()));
+        };
+        let text = name.get_ref();
+        let plain = !text.is_empty()
+            && text.chars().count() <= 100
+            && !text.starts_with('.')
+            && !text.chars().any(|c| c == '/' || c == '\\' || c.is_control());
+        if plain {
+            Ok(name.into_inner())
+        } else {
+            Err(self.value_error(
+                name.span(),
+                "name",
+                "expected a plain file name (1 to 100 characters, no `/`, `\\` or control characters, not \
+                 starting with `.`): the outputs are named after it",
+            ))
+        }
+    }
+
     /// The location of byte offset `offset`.
     pub fn location(&self, offset: usize) -> Location {
         let offset = offset.min(self.text.len());
@@ -140,8 +164,13 @@ impl SourceFile {
     fn toml_error(&self, e: &toml::de::Error) -> InputError {
         let offset = e.span().map_or(0, |s| s.start);
         let location = self.location(offset);
-        // a missing key is reported at its table: name the table, not whatever key is on that line
-        let key = if e.message().starts_with("missing field") {
+        // a missing key is reported at its table: name the table, not whatever key is on that
+        // line; one missing from the top level comes with an empty span at the file's start
+        let missing = e.message().starts_with("missing field");
+        let top_level = missing && e.span().is_some_and(|s| s.is_empty());
+        let key = if top_level {
+            None
+        } else if missing {
             let line_start = self.text[..offset.min(self.text.len())].rfind('\n').map_or(0, |i| i + 1);
             location.line_text.trim().starts_with('[').then(|| self.table_name(line_start))
         } else {
@@ -154,7 +183,9 @@ impl SourceFile {
             .filter(|_| e.message().starts_with("invalid") || e.message().contains("expected"))
             .map(|(_, v)| v.split('#').next().unwrap_or("").trim().to_string())
             .filter(|v| !v.is_empty());
-        InputError { location, key, value, message: e.message().trim().to_string() }
+        let message = e.message().trim();
+        let message = if top_level { format!("{message} at the top level of the file") } else { message.to_string() };
+        InputError { location, key, value, message }
     }
 
     /// The dotted key whose assignment is on the line containing `offset`, or the table header
@@ -206,6 +237,56 @@ impl SourceFile {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[derive(serde::Deserialize)]
+    struct Named {
+        name: Option<toml::Spanned<String>>,
+    }
+
+    fn output_name(path: &str, text: &str) -> Result<String, InputError> {
+        let s = SourceFile::from_text(path, text);
+        s.output_name(s.parse::<Named>()?.name, "scenario")
+    }
+
+    #[derive(Debug, serde::Deserialize)]
+    #[allow(dead_code)] // only the errors matter
+    struct TwoTables {
+        initial: Pair,
+        inputs: Pair,
+    }
+
+    #[derive(Debug, serde::Deserialize)]
+    #[allow(dead_code)]
+    struct Pair {
+        x: f64,
+        y: f64,
+    }
+
+    /// toml reports a missing table at offset 0 with an empty span: no key is named for it,
+    /// while a key missing inside a table names that table.
+    #[test]
+    fn a_missing_table_is_not_blamed_on_the_first_one() {
+        let s = SourceFile::from_text("s.toml", "[initial]\nx = 1\ny = 2\n");
+        let e = s.parse::<TwoTables>().unwrap_err();
+        assert_eq!(e.key, None, "{e}");
+        assert!(e.message.contains("missing field `inputs` at the top level"), "{e}");
+        let s = SourceFile::from_text("s.toml", "[inputs]\nx = 1\ny = 2\n[initial]\nx = 1\n");
+        let e = s.parse::<TwoTables>().unwrap_err();
+        assert_eq!((e.key.as_deref(), e.location.line), (Some("initial"), 4), "{e}");
+        assert_eq!(e.message, "missing field `y`");
+    }
+
+    #[test]
+    fn an_output_name_is_a_plain_file_name_or_the_stem() {
+        assert_eq!(output_name("dir/case2.toml", "").unwrap(), "case2");
+        assert_eq!(output_name("", "").unwrap(), "scenario");
+        assert_eq!(output_name("a.toml", "name = \"climb 2 é-x\"").unwrap(), "climb 2 é-x");
+        for bad in ["../../escaped", "", ".hidden", "a/b", "a\\\\b", "tab\\there"] {
+            let e = output_name("s.toml", &format!("\n\nname = \"{bad}\"\n")).unwrap_err();
+            assert_eq!((e.location.line, e.key.as_deref()), (3, Some("name")), "{bad}: {e}");
+            assert!(e.message.contains("plain file name"), "{e}");
+        }
+    }
 
     #[test]
     fn location_counts_lines_and_columns_from_one() {

@@ -123,6 +123,11 @@ fn eom_text_and_bad_state() {
     let o = modyn(&["eom", MODEL, "--at", "theta=3.141592653589793"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o).1.contains("singular"), "{}", text(&o).1);
+    // rates so large that the bias overflows: refused, not printed as NaN
+    let o = modyn(&["eom", "models/planar-2link.toml", "--at", "q1_dot=1e200"]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("not a finite number") && !out.contains("NaN"), "{err}");
 }
 
 #[test]
@@ -170,6 +175,50 @@ fn simulate_out_writes_data_and_plots_and_never_an_input() {
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o).1.contains("input"), "{}", text(&o).1);
     assert!(std::fs::read_to_string(&trap).unwrap().contains("[initial]"), "the input survived");
+}
+
+/// Found by a review: each of these once aborted, hung, or wrote outside `--out`.
+#[test]
+fn simulate_refuses_what_it_cannot_hold_or_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path().to_str().unwrap();
+    for dt in ["1e-9", "1e-300"] {
+        let o = modyn(&["simulate", MODEL, "--scenario", "scenarios/case2.toml", "--sample-dt-s", dt]);
+        let err = text(&o).1;
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(
+            err.contains(&format!("sample spacing {dt} s")) && err.contains("more than the 1000000 allowed"),
+            "{err}"
+        );
+    }
+    let o = modyn(&[
+        "simulate",
+        "models/trttr-demining.toml",
+        "--scenario",
+        "scenarios/trttr-free.toml",
+        "--sample-dt-s",
+        "1e-9",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o).1);
+    let scenario = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/case4.toml")).unwrap();
+    let long = write(dir.path(), "long.toml", &scenario.replace("t_end_s = 20.0", "t_end_s = 1e12"));
+    let o = modyn(&["simulate", MODEL, "--scenario", long.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o).1);
+    let escape = write(dir.path(), "escape.toml", &scenario.replace("name = \"case4\"", "name = \"../escaped\""));
+    let o = modyn(&["simulate", MODEL, "--scenario", escape.to_str().unwrap(), "--out", &format!("{d}/sub")]);
+    let err = text(&o).1;
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("escape.toml:") && err.contains("key `name`") && err.contains("plain file name"), "{err}");
+    assert!(!dir.path().join("escaped.csv").exists());
+    // `--out` naming a file: said plainly, exit 1, the file kept
+    let file = write(dir.path(), "notes.txt", "keep");
+    for args in [&["simulate", MODEL, "--scenario", "scenarios/case4.toml", "--out"][..], &["report", "--out"]] {
+        let o = modyn(&[args, &[file.to_str().unwrap()]].concat());
+        let err = text(&o).1;
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+        assert!(err.contains("notes.txt is a file, not a directory"), "{err}");
+    }
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep");
 }
 
 #[test]

@@ -9,6 +9,7 @@ use modyn::dynamics::chain::{Workspace, rnea};
 use modyn::model::Chain;
 use modyn::model::file::builtin;
 use modyn::sim::inverse::{InverseError, InverseRun, TaskForces, inverse};
+use modyn::sim::sampling::SamplingError;
 use modyn::sim::task::{self, Task};
 use modyn::source::SourceFile;
 
@@ -317,9 +318,9 @@ fn holding_a_pose_costs_no_work() {
 fn bad_spacing_and_a_task_for_another_chain_are_refused() {
     let c = chain("lift.toml");
     let t = shipped_task("tasks/lift.toml", &c);
-    assert!(matches!(inverse(&c, &t, 0.0), Err(InverseError::SampleSpacing(_))));
-    assert!(matches!(inverse(&c, &t, -1.0), Err(InverseError::SampleSpacing(_))));
-    assert!(matches!(inverse(&c, &t, 1e-9), Err(InverseError::TooManySamples { .. })));
+    assert!(matches!(inverse(&c, &t, 0.0), Err(InverseError::Sampling(SamplingError::Spacing(_)))));
+    assert!(matches!(inverse(&c, &t, -1.0), Err(InverseError::Sampling(SamplingError::Spacing(_)))));
+    assert!(matches!(inverse(&c, &t, 1e-9), Err(InverseError::Sampling(SamplingError::TooMany { .. }))));
     let err = inverse(&chain("pendulum.toml"), &t, 0.01).unwrap_err();
     assert!(matches!(err, InverseError::WrongChain { .. }), "{err}");
     assert!(matches!(TaskForces::new(&chain("pendulum.toml"), &t), Err(InverseError::WrongChain { .. })));

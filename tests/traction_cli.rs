@@ -128,6 +128,7 @@ fn bad_flags_are_refused_naming_the_flag() {
         (&["--incline-deg", "91"], "--incline-deg"),
         (&["--rolling-resistance", "5"], "--rolling-resistance"),
         (&["--step-deg", "0"], "--step-deg"),
+        (&["--step-deg", "1e-300"], "--step-deg"),
         (&["--driven", "front"], "--driven"),
     ] {
         let o = modyn(&[&["traction", MODEL][..], args].concat());

@@ -51,7 +51,7 @@ pub fn run(model_path: &Path, scenario: Option<&Path>) -> anyhow::Result<()> {
         v.l2(),
         v.wheels.radius_m,
         v.wheels.count_per_module,
-        serde_json::to_value(v.wheel_energy)?.as_str().unwrap_or_default(),
+        v.wheel_energy.key(),
     );
     if v.wall_press.is_some() || v.traction.is_some() {
         let given = |b: bool| if b { "given" } else { "none" };

@@ -160,6 +160,18 @@ fn chain(c: &Chain, at: &str, format: TextOrJson) -> anyhow::Result<()> {
     let kinetic = kinetic_energy(&mut ws, &q, &qd);
     let potential = potential_energy(&mut ws, &q);
     let coriolis = coriolis_matrix(&mut CoriolisWorkspace::new(c), &q, &qd).clone();
+    let kinetic_potential = [kinetic, potential];
+    ensure_finite(
+        at,
+        &[
+            ("M", mass.as_slice()),
+            ("C", coriolis.as_slice()),
+            ("g", gravity.as_slice()),
+            ("C q̇ + g", bias.as_slice()),
+            ("τ", tau.as_slice()),
+            ("T, V", &kinetic_potential),
+        ],
+    )?;
     let kinds: Vec<&str> = c.modules.iter().map(|m| if m.kind == JointKind::Rotation { "rad" } else { "m" }).collect();
     match format {
         TextOrJson::Json => {
@@ -201,6 +213,18 @@ fn chain(c: &Chain, at: &str, format: TextOrJson) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Refuses to print a result that overflowed: values in `--at` so large (1e200 rad/s) that a
+/// product of them leaves double precision.
+fn ensure_finite(at: &str, results: &[(&str, &[f64])]) -> Result<(), UserError> {
+    match results.iter().find(|(_, values)| values.iter().any(|x| !x.is_finite())) {
+        None => Ok(()),
+        Some((name, _)) => Err(UserError(format!(
+            "at the state --at {at:?}, {name} is not a finite number: the values given are too large for \
+             double precision"
+        ))),
+    }
+}
+
 fn vehicle(v: &Vehicle, at: &str, format: TextOrJson) -> anyhow::Result<()> {
     let mut q = SVector::<f64, 6>::zeros();
     let mut eta_dot = Vector2::zeros();
@@ -224,6 +248,18 @@ fn vehicle(v: &Vehicle, at: &str, format: TextOrJson) -> anyhow::Result<()> {
     let jac_rate = dm(&|i, j| e.constraint_jacobian_rate[(i, j)], 6, 2);
     let mbar = dm(&|i, j| e.reduced_mass_matrix[(i, j)], 2, 2);
     let cbar = dm(&|i, j| e.reduced_coriolis_matrix[(i, j)], 2, 2);
+    ensure_finite(
+        at,
+        &[
+            ("q̇", e.qd.as_slice()),
+            ("M", mass.as_slice()),
+            ("C", coriolis.as_slice()),
+            ("J", jac.as_slice()),
+            ("J̇", jac_rate.as_slice()),
+            ("M̄", mbar.as_slice()),
+            ("C̄", cbar.as_slice()),
+        ],
+    )?;
     match format {
         TextOrJson::Json => {
             let doc = serde_json::json!({
@@ -252,12 +288,12 @@ fn vehicle(v: &Vehicle, at: &str, format: TextOrJson) -> anyhow::Result<()> {
         TextOrJson::Text => {
             let red = &REDUCED_COORDINATES;
             super::emit(&format!(
-                "model `{}` (wheel energy: {:?})\nq  = [{}] = {:?}\nq̇  = J η̇ = {:?}\n\n\
+                "model `{}` (wheel energy: {})\nq  = [{}] = {:?}\nq̇  = J η̇ = {:?}\n\n\
                  Reduced equations (eq 27), η = [phi_b, theta]:  M̄ η̈ + C̄ η̇ = Jᵀ Γ\n\n\
                  M̄ = JᵀMJ [kg·m²]\n{}\nC̄ = JᵀMJ̇ + JᵀCJ [kg·m²/s]\n{}\nJ (q̇ = J η̇, eq 23)\n{}\n\
                  M = ∂²T/∂q̇² [SI]\n{}\nC (Christoffel) [SI]\n{}",
                 v.name,
-                v.wheel_energy,
+                v.wheel_energy.key(),
                 COORDINATES.join(", "),
                 e.q.as_slice(),
                 e.qd.as_slice(),

@@ -9,7 +9,8 @@ use super::UserError;
 use crate::model::Model;
 use crate::report::inverse::{file_stem, plot_paths, run_csv, run_json, summary_text, write_plots};
 use crate::report::plot::png_path;
-use crate::sim::inverse::{DEFAULT_SAMPLE_DT_S, inverse};
+use crate::sim::inverse::inverse;
+use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
 
 /// Output format of `modyn inverse`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -222,6 +222,9 @@ pub fn exit_code_for(err: &anyhow::Error) -> ExitCode {
             || e.is::<crate::io::OutputError>()
             || e.is::<crate::sim::inverse::InverseError>()
             || e.is::<crate::dynamics::symbolic::SymbolicError>()
+            // the report's other failures are the built-in models' (bugs); its output is the user's
+            || e.downcast_ref::<crate::report::vehicle::ReportError>()
+                .is_some_and(|r| matches!(r, crate::report::vehicle::ReportError::Output(_)))
     });
     if user { ExitCode::from(1) } else { ExitCode::from(2) }
 }

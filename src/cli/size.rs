@@ -7,7 +7,8 @@ use super::{TextOrJson, UserError};
 use crate::model::{Model, Vehicle};
 use crate::report::sizing::{chain_json, chain_text, choice_text, selection_json, size_chain};
 use crate::report::traction::{TractionInputs, wheel_motor_selection};
-use crate::sim::inverse::{DEFAULT_SAMPLE_DT_S, inverse};
+use crate::sim::inverse::inverse;
+use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
 use crate::sizing::catalogue::{self, Catalogue};
 use crate::sizing::selection::Limits;
 

@@ -25,6 +25,16 @@ pub enum WheelEnergy {
     Appendix,
 }
 
+impl WheelEnergy {
+    /// The value of the model key `wheel_energy` that selects this term.
+    pub fn key(self) -> &'static str {
+        match self {
+            WheelEnergy::Inertia => "inertia",
+            WheelEnergy::Appendix => "appendix",
+        }
+    }
+}
+
 /// One module's rigid body and where its axle sits.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Module {

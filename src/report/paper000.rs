@@ -10,7 +10,8 @@ use super::inverse::{file_stem, plot_paths, write_plots};
 use super::vehicle::ReportError;
 use crate::dynamics::chain::{Workspace, rnea};
 use crate::model::{Chain, ChainState, JointKind};
-use crate::sim::inverse::{DEFAULT_SAMPLE_DT_S, inverse};
+use crate::sim::inverse::inverse;
+use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
 use crate::sim::task::builtin::TASKS;
 use crate::source::SourceFile;
 

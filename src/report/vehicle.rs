@@ -251,7 +251,7 @@ pub fn cases_section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportErro
             let run = simulate(v, &scenario, None).map_err(sim_err)?;
             let tight =
                 simulate(v, &Scenario { tolerances: AUDIT_TOLERANCES, ..scenario.clone() }, None).map_err(sim_err)?;
-            let mode = if v.wheel_energy == WheelEnergy::Inertia { "inertia" } else { "appendix" };
+            let mode = v.wheel_energy.key();
             crate::io::write_atomic(&dir.join(format!("{}-{mode}.csv", scenario.name)), run_csv(&run).as_bytes())?;
             let (first, last) = (run.samples[0], *run.samples.last().expect("a run has samples"));
             rows.push(vec![

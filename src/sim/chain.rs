@@ -32,6 +32,7 @@ use super::inputs::{Program, ProgramSpec};
 use super::integrator::{
     DenseOutput, Ending, IntegrationError, Integrator, Method, NoEvent, OdeSystem, Solver, Stats, Tolerances,
 };
+use super::sampling::{SamplingError, sample_capacity};
 use super::scenario::SolverFile;
 use crate::dynamics::chain::{Workspace, forward, kinetic_energy, potential_energy};
 use crate::model::Chain;
@@ -67,7 +68,7 @@ pub struct ChainScenario {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ScenarioFile {
-    name: Option<String>,
+    name: Option<Spanned<String>>,
     #[allow(dead_code)] // free text for the reader of the file
     description: Option<String>,
     #[serde(default)]
@@ -166,9 +167,7 @@ pub fn parse(source: &SourceFile, chain: &Chain) -> Result<ChainScenario, InputE
     })?;
     let solver = file.solver.validate(source)?;
     Ok(ChainScenario {
-        name: file
-            .name
-            .unwrap_or_else(|| source.path.file_stem().map_or("scenario".into(), |s| s.to_string_lossy().into_owned())),
+        name: source.output_name(file.name, "scenario")?,
         position,
         velocity,
         force,
@@ -221,6 +220,9 @@ impl ChainRun {
 /// The simulation failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ChainSimError {
+    /// The sample spacing does not fit the run.
+    #[error(transparent)]
+    Sampling(#[from] SamplingError),
     /// The integrator failed.
     #[error(transparent)]
     Integration(#[from] IntegrationError),
@@ -307,7 +309,7 @@ fn run<const S: usize>(
         failed_at: None,
     };
     let mut energy_ws = Workspace::new(chain);
-    let capacity = (scenario.t_end_s / dt).floor() as usize + 2;
+    let capacity = sample_capacity(scenario.t_end_s, dt)? + 1;
     let mut out = ChainRun {
         t_s: Vec::with_capacity(capacity),
         dof: n,

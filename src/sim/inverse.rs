@@ -39,13 +39,8 @@ use crate::dynamics::chain::{Workspace, kinetic_energy, potential_energy, rnea};
 use crate::dynamics::tape::{InverseTape, LANES};
 use crate::model::{Chain, JointKind};
 
+use super::sampling::{SamplingError, sample_capacity};
 use super::task::{Task, TaskProfile};
-
-/// Output spacing when none is given [s].
-pub const DEFAULT_SAMPLE_DT_S: f64 = 0.01;
-
-/// Most samples a run may have (about 250 MB of output for a six-module chain).
-pub const MAX_SAMPLES: usize = 1_000_000;
 
 /// Quadrature pieces are at most `duration_s / MIN_PIECES` long.
 pub const MIN_PIECES: usize = 200;
@@ -147,23 +142,8 @@ pub struct InverseRun {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum InverseError {
     /// The sample spacing is not a positive number.
-    #[error("sample spacing {0} s: expected a positive number of seconds")]
-    SampleSpacing(f64),
-    /// The spacing would give too many samples.
-    #[error(
-        "sample spacing {dt_s} s over {duration_s} s gives {samples} samples, more than the {max} allowed; \
-         use a larger spacing"
-    )]
-    TooManySamples {
-        /// The spacing [s].
-        dt_s: f64,
-        /// The task's duration [s].
-        duration_s: f64,
-        /// How many samples that would be.
-        samples: f64,
-        /// [`MAX_SAMPLES`].
-        max: usize,
-    },
+    #[error(transparent)]
+    Sampling(#[from] SamplingError),
     /// The task was loaded for another chain.
     #[error("task `{task}` is for modules {task_modules:?}, but the chain `{chain}` has {chain_modules:?}")]
     WrongChain {
@@ -388,19 +368,7 @@ impl Totals {
 /// The sample times: 0, dt, … while below `duration` (less a rounding margin), then
 /// `duration`.
 fn sample_times(duration: f64, dt: f64) -> Result<Vec<f64>, InverseError> {
-    if !(dt.is_finite() && dt > 0.0) {
-        return Err(InverseError::SampleSpacing(dt));
-    }
-    let estimate = (duration / dt).ceil() + 1.0;
-    if estimate > MAX_SAMPLES as f64 {
-        return Err(InverseError::TooManySamples {
-            dt_s: dt,
-            duration_s: duration,
-            samples: estimate,
-            max: MAX_SAMPLES,
-        });
-    }
-    let mut times = Vec::with_capacity(estimate as usize + 1);
+    let mut times = Vec::with_capacity(sample_capacity(duration, dt)?);
     let below = duration * (1.0 - 1e-12);
     let mut k = 0usize;
     loop {
@@ -709,8 +677,8 @@ mod tests {
         assert_eq!((t.len(), t[t.len() - 1]), (321, 3.2));
         assert!(t.windows(2).all(|w| w[1] - w[0] > 0.009));
         assert_eq!(sample_times(0.5, 2.0).unwrap(), vec![0.0, 0.5]);
-        assert!(matches!(sample_times(1.0, 0.0), Err(InverseError::SampleSpacing(_))));
-        assert!(matches!(sample_times(1.0, f64::NAN), Err(InverseError::SampleSpacing(_))));
-        assert!(matches!(sample_times(10.0, 1e-6), Err(InverseError::TooManySamples { .. })));
+        assert!(matches!(sample_times(1.0, 0.0), Err(InverseError::Sampling(SamplingError::Spacing(_)))));
+        assert!(matches!(sample_times(1.0, f64::NAN), Err(InverseError::Sampling(SamplingError::Spacing(_)))));
+        assert!(matches!(sample_times(10.0, 1e-6), Err(InverseError::Sampling(SamplingError::TooMany { .. }))));
     }
 }

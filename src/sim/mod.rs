@@ -7,6 +7,7 @@ pub mod dopri5;
 pub mod inputs;
 pub mod integrator;
 pub mod inverse;
+pub mod sampling;
 pub mod scenario;
 mod step_control;
 pub mod task;

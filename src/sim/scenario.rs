@@ -25,6 +25,7 @@ use toml::Spanned;
 
 use super::inputs::{Program, ProgramSpec};
 use super::integrator::{Method, Tolerances};
+use super::sampling::DEFAULT_SAMPLE_DT_S;
 use crate::model::Vehicle;
 use crate::model::file::{Expect, checked};
 use crate::source::{InputError, LoadError, SourceFile};
@@ -93,13 +94,10 @@ pub struct Scenario {
     pub sample_dt_s: f64,
 }
 
-/// Output spacing when the file gives none [s].
-pub const DEFAULT_SAMPLE_DT_S: f64 = 0.01;
-
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ScenarioFile {
-    name: Option<String>,
+    name: Option<Spanned<String>>,
     description: Option<String>,
     initial: InitialFile,
     inputs: InputsFile,
@@ -241,9 +239,7 @@ pub fn parse(source: &SourceFile, vehicle: &Vehicle) -> Result<Scenario, InputEr
     };
     let SolverSettings { t_end_s, tolerances, method, sample_dt_s } = file.solver.validate(source)?;
     Ok(Scenario {
-        name: file
-            .name
-            .unwrap_or_else(|| source.path.file_stem().map_or("scenario".into(), |s| s.to_string_lossy().into_owned())),
+        name: source.output_name(file.name, "scenario")?,
         description: file.description.unwrap_or_default(),
         initial,
         inputs,

@@ -459,7 +459,7 @@ impl Task {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct TaskFile {
-    name: Option<String>,
+    name: Option<Spanned<String>>,
     description: Option<String>,
     duration_s: Spanned<f64>,
     initial: Option<BTreeMap<String, Spanned<f64>>>,
@@ -619,9 +619,7 @@ pub fn parse(source: &SourceFile, chain: &Chain) -> Result<Task, InputError> {
         initial[index] = x;
     }
     Ok(Task {
-        name: file
-            .name
-            .unwrap_or_else(|| source.path.file_stem().map_or("task".into(), |s| s.to_string_lossy().into_owned())),
+        name: source.output_name(file.name, "task")?,
         description: file.description.unwrap_or_default(),
         duration_s,
         modules: names.iter().map(|s| s.to_string()).collect(),

@@ -13,6 +13,7 @@ use std::time::Instant;
 use nalgebra::{SVector, Vector2};
 
 use super::integrator::{DenseOutput, Ending, Event, IntegrationError, Integrator, OdeSystem, Solver, Stats};
+use super::sampling::{SamplingError, sample_capacity};
 use super::scenario::Scenario;
 use crate::dynamics::vehicle::BodySpeeds;
 use crate::model::{SINGULARITY_MARGIN, Vehicle};
@@ -187,6 +188,9 @@ pub enum SimError {
         /// θ [deg].
         theta_deg: f64,
     },
+    /// The sample spacing does not fit the run.
+    #[error(transparent)]
+    Sampling(#[from] SamplingError),
     /// The integrator failed.
     #[error(transparent)]
     Integration(#[from] IntegrationError),
@@ -207,8 +211,7 @@ pub fn simulate(vehicle: &Vehicle, scenario: &Scenario, sample_dt_s: Option<f64>
         init.psi_rad,
         0.0,
     ]);
-    let n_samples = (t_end / dt).floor() as usize + 2;
-    let mut samples = Vec::with_capacity(n_samples);
+    let mut samples = Vec::with_capacity(sample_capacity(t_end, dt)? + 1);
     samples.push(Sample::new(vehicle, 0.0, &y));
     // pieces between the inputs' discontinuities, so that no step straddles one
     let mut breaks: Vec<f64> = [scenario.inputs.wheel_torque_nm, scenario.inputs.joint_torque_nm]

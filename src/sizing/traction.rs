@@ -974,6 +974,9 @@ pub fn traction_row(
     })
 }
 
+/// The finest table step [deg]: 90 001 rows.
+pub const MIN_STEP_DEG: f64 = 0.001;
+
 /// [`traction_row`] at γ = 0°, `step_deg`, 2·`step_deg`, … and 90°, with the steepest
 /// climbable inclination.
 pub fn traction_table(
@@ -983,7 +986,7 @@ pub fn traction_table(
     max_wheel_torque_nm: f64,
     step_deg: f64,
 ) -> Result<TractionTable, TractionError> {
-    check("step_deg", step_deg, step_deg > 0.0 && step_deg <= 90.0, "0 < step <= 90°")?;
+    check("step_deg", step_deg, (MIN_STEP_DEG..=90.0).contains(&step_deg), "0.001° <= step <= 90°")?;
     wall_press.validate()?;
     let steps = (90.0 / step_deg + 1e-9).floor() as usize; // 1e-9: 90/step rounding just below an integer
     let mut inclines: Vec<f64> = (0..=steps).map(|k| (k as f64 * step_deg).min(90.0)).collect();
