@@ -81,6 +81,23 @@ pub enum LoadError {
     Invalid(#[from] InputError),
 }
 
+/// serde's messages in the words of the file: "expected f64" is "expected a number".
+fn plain_types(message: &str) -> String {
+    let mut out = message.to_string();
+    for (rust, plain) in [
+        ("expected f64", "expected a number"),
+        ("expected i64", "expected an integer"),
+        ("expected u64", "expected a non-negative integer"),
+        ("expected u32", "expected a non-negative integer"),
+        ("expected usize", "expected a non-negative integer"),
+    ] {
+        if let Some(rest) = out.strip_suffix(rust) {
+            out = format!("{rest}{plain}");
+        }
+    }
+    out
+}
+
 impl SourceFile {
     /// Reads `path` for parsing, or says which file could not be read.
     pub fn load(path: &Path) -> Result<SourceFile, LoadError> {
@@ -170,9 +187,9 @@ impl SourceFile {
         let top_level = missing && e.span().is_some_and(|s| s.is_empty());
         let key = if top_level {
             None
-        } else if missing {
+        } else if missing && location.line_text.trim().starts_with('[') {
             let line_start = self.text[..offset.min(self.text.len())].rfind('\n').map_or(0, |i| i + 1);
-            location.line_text.trim().starts_with('[').then(|| self.table_name(line_start))
+            Some(self.table_name(line_start))
         } else {
             self.key_at_line(offset)
         };
@@ -183,8 +200,8 @@ impl SourceFile {
             .filter(|_| e.message().starts_with("invalid") || e.message().contains("expected"))
             .map(|(_, v)| v.split('#').next().unwrap_or("").trim().to_string())
             .filter(|v| !v.is_empty());
-        let message = e.message().trim();
-        let message = if top_level { format!("{message} at the top level of the file") } else { message.to_string() };
+        let message = plain_types(e.message().trim());
+        let message = if top_level { format!("{message} at the top level of the file") } else { message };
         InputError { location, key, value, message }
     }
 
@@ -274,6 +291,30 @@ mod tests {
         let e = s.parse::<TwoTables>().unwrap_err();
         assert_eq!((e.key.as_deref(), e.location.line), (Some("initial"), 4), "{e}");
         assert_eq!(e.message, "missing field `y`");
+    }
+
+    /// A key missing from an inline table names the key that holds the table, and serde's Rust
+    /// type names are said in the file's words.
+    #[test]
+    fn inline_tables_and_types_are_named_as_the_file_writes_them() {
+        let s = SourceFile::from_text("s.toml", "[initial]\nx = 1\ny = 2\n\n[inputs]\nx = { y = 1 }\n");
+        let e = s.parse::<Nested>().unwrap_err();
+        assert_eq!((e.key.as_deref(), e.location.line), (Some("inputs.x"), 6), "{e}");
+        let e = SourceFile::from_text("s.toml", "[initial]\nx = \"a\"\n").parse::<TwoTables>().unwrap_err();
+        assert!(e.message.ends_with("expected a number"), "{e}");
+    }
+
+    #[derive(Debug, serde::Deserialize)]
+    #[allow(dead_code)]
+    struct Nested {
+        initial: Pair,
+        inputs: NestedPair,
+    }
+
+    #[derive(Debug, serde::Deserialize)]
+    #[allow(dead_code)]
+    struct NestedPair {
+        x: Pair,
     }
 
     #[test]
