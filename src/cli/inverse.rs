@@ -7,7 +7,7 @@ use clap::ValueEnum;
 
 use super::UserError;
 use crate::model::Model;
-use crate::report::inverse::{file_stem, plot_paths, run_csv, run_json, summary_text, write_plots};
+use crate::report::inverse::{plot_paths, run_csv, run_json, summary_text, write_plots};
 use crate::report::plot::png_path;
 use crate::sim::inverse::inverse;
 use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
@@ -54,10 +54,10 @@ pub fn run(
         };
         return super::emit(&text);
     };
-    let stem = file_stem(&task.name);
+    let stem = &task.name; // a plain file name, checked when the task was read
     let csv_path = dir.join(format!("{stem}.csv"));
     let json_path = dir.join(format!("{stem}.json"));
-    let plots = plot_paths(dir, &stem);
+    let plots = plot_paths(dir, stem);
     let pngs: Vec<_> = plots.iter().map(|p| png_path(p)).collect();
     let inputs = [model_path, task_path];
     for p in [&csv_path, &json_path].into_iter().chain(&plots).chain(&pngs) {

@@ -7,13 +7,6 @@ use crate::model::{Chain, JointKind};
 use crate::sim::inverse::{InverseRun, ModuleRun};
 use crate::sim::task::Task;
 
-/// A task name made safe as a file name: anything but letters, digits, `-`, `_`, `.` becomes `_`.
-pub fn file_stem(name: &str) -> String {
-    let s: String =
-        name.chars().map(|c| if c.is_ascii_alphanumeric() || "-_.".contains(c) { c } else { '_' }).collect();
-    if s.is_empty() || s.starts_with('.') { format!("task{s}") } else { s }
-}
-
 /// Unit suffixes of a module's columns: (position, velocity, acceleration, force).
 fn suffixes(kind: JointKind) -> [&'static str; 4] {
     match kind {
@@ -300,13 +293,6 @@ pub fn write_plots(paths: &[PathBuf], task: &Task, run: &InverseRun) -> Result<V
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn task_names_become_safe_file_names() {
-        assert_eq!(file_stem("trttr-demining"), "trttr-demining");
-        assert_eq!(file_stem("../pick place"), "task.._pick_place");
-        assert_eq!(file_stem(""), "task");
-    }
 
     #[test]
     fn numbers_keep_four_significant_digits() {

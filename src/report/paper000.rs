@@ -6,7 +6,7 @@
 
 use std::path::Path;
 
-use super::inverse::{file_stem, plot_paths, write_plots};
+use super::inverse::{plot_paths, write_plots};
 use super::vehicle::ReportError;
 use crate::dynamics::chain::{Workspace, rnea};
 use crate::model::{Chain, ChainState, JointKind};
@@ -87,8 +87,7 @@ fn tasks_section(dir: &Path, chain: &Chain) -> Result<String, ReportError> {
     for (path, _, text) in TASKS.iter().filter(|(_, model, _)| *model == "trttr-demining.toml") {
         let task = crate::sim::task::parse(&SourceFile::from_text(*path, *text), chain)?;
         let run = inverse(chain, &task, DEFAULT_SAMPLE_DT_S).map_err(|e| ReportError::Task(e.to_string()))?;
-        let stem = file_stem(&task.name);
-        let plots = plot_paths(dir, &stem);
+        let plots = plot_paths(dir, &task.name);
         write_plots(&plots, &task, &run)?;
         for m in &run.modules {
             let unit = if m.kind == JointKind::Translation { "N" } else { "N·m" };
