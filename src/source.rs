@@ -238,16 +238,24 @@ impl SourceFile {
         let header = |l: &str| l.split('#').next().unwrap_or("").trim().to_string();
         let name = |h: &str| h.trim_matches(['[', ']']).trim().to_string();
         let this = header(self.text[start..].lines().next().unwrap_or(""));
+        let full = name(&this);
+        // `[[a]]` headers before this one, by name: `[[a]]` opens element a[count], and a plain
+        // `[a.b]` belongs to the last element opened, a[count − 1]
+        let arrays_before = |array: &str| {
+            self.text[..start].lines().map(header).filter(|h| h.starts_with("[[") && name(h) == array).count()
+        };
         if this.starts_with("[[") {
-            let index = self.text[..start]
-                .lines()
-                .map(header)
-                .filter(|h| h.starts_with("[[") && name(h) == name(&this))
-                .count();
-            format!("{}[{index}]", name(&this))
-        } else {
-            name(&this)
+            return format!("{full}[{}]", arrays_before(&full));
         }
+        let parts: Vec<&str> = full.split('.').map(str::trim).collect();
+        for cut in (1..parts.len()).rev() {
+            let array = parts[..cut].join(".");
+            let count = arrays_before(&array);
+            if count > 0 {
+                return format!("{array}[{}].{}", count - 1, parts[cut..].join("."));
+            }
+        }
+        full
     }
 }
 
@@ -315,6 +323,17 @@ mod tests {
     #[allow(dead_code)]
     struct NestedPair {
         x: Pair,
+    }
+
+    /// `[modules.drive]` after the second `[[modules]]` is `modules[1].drive`.
+    #[test]
+    fn a_subtable_of_an_array_element_is_named_with_its_index() {
+        let s =
+            SourceFile::from_text("m.toml", "[[modules]]\na = 1\n[[modules]]\na = 2\n[modules.drive]\nlead_m = 1\n");
+        assert_eq!(s.key_at_line(s.text.find("lead_m").unwrap()).as_deref(), Some("modules[1].drive.lead_m"));
+        assert_eq!(s.key_at_line(s.text.find("a = 2").unwrap()).as_deref(), Some("modules[1].a"));
+        let s = SourceFile::from_text("m.toml", "[wall_press]\nk = 1\n");
+        assert_eq!(s.key_at_line(s.text.find("k = 1").unwrap()).as_deref(), Some("wall_press.k"));
     }
 
     #[test]

@@ -46,8 +46,8 @@ pub enum Command {
         /// Output format.
         #[arg(long, value_enum, default_value_t = TextOrJson::Text)]
         format: TextOrJson,
-        /// Print the equations of motion in closed form (chains), one per coordinate: inertia
-        /// terms, velocity products, gravity, = generalized force.
+        /// Print the equations of motion in closed form, one per coordinate (a chain's: inertia
+        /// terms, velocity products, gravity, = generalized force; the vehicle's reduced M̄, C̄).
         #[arg(long)]
         symbolic: bool,
         /// With --symbolic: LaTeX (an align* environment) instead of plain text.
