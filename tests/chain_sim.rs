@@ -74,6 +74,10 @@ fn bad_scenarios_name_the_key() {
     let err =
         chain::parse(&SourceFile::from_text("s.toml", format!("[inputs.damping]\nq2 = -1.0\n{FREE}")), &c).unwrap_err();
     assert!(err.message.contains("non-negative"), "{err}");
+    // one module past the simulator's compiled state lengths: the model is named, not the scenario
+    let long = modyn::samples::serial_chain(chain::MAX_MODULES + 1);
+    let err = chain::parse(&SourceFile::from_text("s.toml", FREE), &long).unwrap_err();
+    assert!(err.message.contains("`serial-13` has 13 modules") && err.message.contains("up to 12"), "{err}");
 }
 
 #[test]

@@ -110,7 +110,11 @@ pub fn parse(source: &SourceFile, chain: &Chain) -> Result<ChainScenario, InputE
         return Err(source.error_at(
             0,
             None,
-            format!("simulation takes chains of up to {MAX_MODULES} modules; this one has {}", chain.dof()),
+            format!(
+                "the model `{}` has {} modules; simulation takes chains of up to {MAX_MODULES}",
+                chain.name,
+                chain.dof()
+            ),
         ));
     }
     // a per-module table: every key a module, every value checked by `value`
