@@ -57,10 +57,16 @@ fn small_pendulum_swings_with_the_textbook_period() {
     s.tolerances = Tolerances { rtol: 1e-12, atol: 1e-16 };
     s.method = Method::Dop853;
     let run = simulate(&c, &s, Some(period / 200.0)).unwrap();
-    // after exactly one and two periods it is back where it started
-    for k in [200, 400] {
-        let q = run.position_at(k)[0];
-        assert!((q - 1e-4).abs() < 1e-4 * 1e-6, "sample {k}: {q}");
+    // q = A cos ωt and q̇ = −A ω sin ωt at every sample over two periods. The linearisation's own
+    // error is the period's θ²/16 = 6e-10, a phase lag of 2·2π·6e-10 ≈ 8e-9 rad after two
+    // periods (the third harmonic, A³/192, is smaller still); the integrator's, ~1e-12. 1e-7 of
+    // the amplitude leaves ten times the first: a 1e-7 error in the pivot inertia would fail.
+    let (a, omega) = (1e-4, 2.0 * std::f64::consts::PI / period);
+    assert_eq!(run.t_s.len(), 401);
+    for (k, &t) in run.t_s.iter().enumerate() {
+        let (q, qd) = (run.position_at(k)[0], run.velocity_at(k)[0]);
+        assert!((q - a * (omega * t).cos()).abs() < 1e-7 * a, "t = {t}: q = {q}");
+        assert!((qd + a * omega * (omega * t).sin()).abs() < 1e-7 * a * omega, "t = {t}: q̇ = {qd}");
     }
 }
 

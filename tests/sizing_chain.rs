@@ -49,18 +49,36 @@ fn base_screw_at_the_operating_point_follows_the_vendor_formula() {
 }
 
 #[test]
-fn at_the_operating_point_a_motor_is_selected_or_the_nearest_named() {
+fn at_the_operating_point_every_motor_is_judged_against_the_points_own_requirements() {
+    use modyn::sizing::selection::{CheckKind, Verdict};
     let c = builtin::trttr_demining();
     let s = screw_at_state(&c, 0, c.operating_point.as_ref().unwrap()).unwrap();
     let cat = catalogue::builtin();
-    let sel = select_at_state(&cat, &s, &Limits::default()).unwrap();
-    // the torque is small (no weights on a horizontal axis, E000-2), the speed is not: every
-    // feasible motor reaches 3750 rpm and the required torque with the safety factor
-    for cand in &sel.feasible {
-        let speed = cand.check(modyn::sizing::selection::CheckKind::Speed).unwrap();
-        assert!(speed.required <= speed.available.unwrap_or(f64::INFINITY), "{}", cand.motor.name);
+    let limits = Limits::default();
+    let sel = select_at_state(&cat, &s, &limits).unwrap();
+    assert_eq!(sel.feasible.len() + sel.rejected.len(), cat.motors.len(), "every motor is judged once");
+    // the requirements are the point's: the driving moment times the safety factor (peak and
+    // RMS alike, a state has no cycle), the screw's motor speed, and the reflected inertia over
+    // the largest allowed ratio
+    let expected = |kind: CheckKind| match kind {
+        CheckKind::PeakTorque | CheckKind::RmsTorque => s.driving_moment_nm * limits.safety_factor,
+        CheckKind::Speed => s.motor_speed_rpm * PI / 30.0,
+        CheckKind::InertiaRatio => s.reflected_inertia_kg_m2 / limits.max_inertia_ratio,
+    };
+    for cand in sel.feasible.iter().chain(&sel.rejected) {
+        assert_eq!(cand.checks.len(), 4, "{}: peak, RMS, speed and inertia ratio", cand.motor.name);
+        for check in &cand.checks {
+            assert!(rel(check.required, expected(check.kind)) < TOL, "{}: {check}", cand.motor.name);
+        }
+        let failed = cand.checks.iter().any(|c| c.verdict == Verdict::Fail);
+        assert_eq!(failed, sel.rejected.iter().any(|r| std::ptr::eq(r.motor, cand.motor)), "{}", cand.motor.name);
     }
-    assert!(sel.best().is_ok() || !sel.rejected.is_empty());
+    // the torque is small (no weights on a horizontal axis, E000-2), the speed is not: 3750 rpm
+    // turns away motors whose torque would do
+    let verdict = |c: &modyn::sizing::selection::Candidate, kind| c.check(kind).map(|k| k.verdict);
+    assert!(sel.rejected.iter().any(|r| verdict(r, CheckKind::Speed) == Some(Verdict::Fail)
+        && verdict(r, CheckKind::PeakTorque) == Some(Verdict::Pass)));
+    assert!(sel.best().is_ok(), "a catalogue motor fits");
 }
 
 #[test]

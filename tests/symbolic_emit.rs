@@ -90,8 +90,13 @@ fn compare(what: &str, c: &Chain, printed: &str) {
     }
 }
 
+/// Whether `tool` runs. A missing tool skips its check with a note, unless the space-separated
+/// list in `MODYN_REQUIRE_TOOLS` names it (`.ci/run` names the ones every Rust build has), so
+/// that a check cannot pass unseen where it was meant to run.
 fn have(tool: &str) -> bool {
     let found = Command::new(tool).arg("--version").output().is_ok_and(|o| o.status.success());
+    let required = std::env::var("MODYN_REQUIRE_TOOLS").is_ok_and(|list| list.split_whitespace().any(|t| t == tool));
+    assert!(found || !required, "`{tool}` is not on PATH, and MODYN_REQUIRE_TOOLS requires its generated-code check");
     if !found {
         eprintln!("note: `{tool}` is not on PATH; skipping its generated-code check");
     }
