@@ -81,37 +81,79 @@ fn at_the_operating_point_every_motor_is_judged_against_the_points_own_requireme
     assert!(sel.best().is_ok(), "a catalogue motor fits");
 }
 
-#[test]
-fn lossless_drives_pass_the_joint_power_to_the_motor_unchanged() {
+/// The shipped model with efficiency-free drives: no rolling friction, bearings and gearbox at
+/// η = 1; with `guides_and_shaft` false also no guide friction and no shaft length (so no shaft
+/// inertia).
+fn without_losses(guides_and_shaft: bool) -> modyn::model::Chain {
     let mut c = builtin::trttr_demining();
-    // make both drives lossless: no rolling friction, bearings and gearbox at η = 1, no guides'
-    // friction, no shaft length (no shaft inertia)
     for m in &mut c.modules {
         m.drive = match m.drive {
-            Some(Drive::BallScrew { mut geometry, mut vendor, .. }) => {
+            Some(Drive::BallScrew { mut geometry, mut vendor, guide_friction }) => {
                 geometry.rolling_friction_m = 0.0;
                 geometry.bearing_efficiency = 1.0;
-                vendor.unsupported_length_m = None;
-                Some(Drive::BallScrew { geometry, vendor, guide_friction: 0.0 })
+                if !guides_and_shaft {
+                    vendor.unsupported_length_m = None;
+                }
+                Some(Drive::BallScrew {
+                    geometry,
+                    vendor,
+                    guide_friction: if guides_and_shaft { guide_friction } else { 0.0 },
+                })
             }
             Some(Drive::Gearbox { ratio, .. }) => Some(Drive::Gearbox { ratio, efficiency: 1.0 }),
             other => other,
         };
     }
+    c
+}
+
+/// max_s |F v| of module `i` along `run`: the scale of its power [W].
+fn power_scale(run: &modyn::sim::inverse::InverseRun, i: usize) -> f64 {
+    let m = &run.modules[i];
+    m.force.iter().zip(&m.velocity).map(|(f, v)| (f * v).abs()).fold(0.0, f64::max)
+}
+
+#[test]
+fn lossless_drives_pass_the_joint_power_to_the_motor_unchanged() {
+    let c = without_losses(false);
     let run = shipped_task_run(&c);
     let cat = catalogue::builtin();
     let drives = drives_along(&c, &run, &cat, &Limits::default()).unwrap();
     assert_eq!(drives.iter().map(|d| d.module.as_str()).collect::<Vec<_>>(), ["v1", "q1"]);
     for d in &drives {
         let i = c.modules.iter().position(|m| m.name == d.module).unwrap();
-        let scale =
-            run.modules[i].force.iter().zip(&run.modules[i].velocity).map(|(f, v)| (f * v).abs()).fold(0.0, f64::max);
+        let scale = power_scale(&run, i);
         for (s, sample) in d.cycle.samples().iter().enumerate() {
             let joint_power = run.modules[i].power[s];
             let motor_power = sample.torque_nm * sample.speed_rad_s;
             assert!((motor_power - joint_power).abs() <= TOL * scale, "{} at t = {}", d.module, sample.t_s);
         }
     }
+}
+
+/// With the guides' friction and the screw shaft kept, the motor's power exceeds the joint's by
+/// exactly what they take: μ m g |v| (eq 30, m the 166.88 kg the base carries) and d/dt of the
+/// shaft's kinetic energy, J ω ω̇ with J = π ρ L d0⁴ / 32 (a steel cylinder of the ball-centre
+/// diameter) and ω = 2π v / p_h.
+#[test]
+fn guide_friction_and_the_screw_shaft_take_their_power_at_every_sample() {
+    let c = without_losses(true);
+    let run = shipped_task_run(&c);
+    let cat = catalogue::builtin();
+    let drives = drives_along(&c, &run, &cat, &Limits::default()).unwrap();
+    let v1 = &run.modules[0];
+    let (friction_n, lead_m) = (0.02 * 166.88 * 9.81, 0.008);
+    let shaft_kg_m2 = PI * 7850.0 * 1.0 * 0.03f64.powi(4) / 32.0;
+    let scale = power_scale(&run, 0);
+    let mut moving = 0;
+    for (s, sample) in drives[0].cycle.samples().iter().enumerate() {
+        let (omega, omega_dot) = (2.0 * PI * v1.velocity[s] / lead_m, 2.0 * PI * v1.acceleration[s] / lead_m);
+        let taken = friction_n * v1.velocity[s].abs() + shaft_kg_m2 * omega * omega_dot;
+        let motor_power = sample.torque_nm * sample.speed_rad_s;
+        assert!((motor_power - v1.power[s] - taken).abs() <= TOL * scale, "v1 at t = {}", sample.t_s);
+        moving += usize::from(v1.velocity[s].abs() > 1e-3);
+    }
+    assert!(moving > 100, "the base moves for most of the task ({moving} samples)");
 }
 
 #[test]
@@ -127,7 +169,7 @@ fn the_screw_checks_run_on_the_shipped_model() {
     assert!(screw.life.is_err());
     // the peak motor speed is the task's peak base speed over the lead
     let peak_v = run.modules[0].summary.peak_abs_speed;
-    assert!(drives[0].duty.peak_speed_rad_s >= 0.999 * peak_v * 2.0 * PI / 0.008);
+    assert!(rel(drives[0].duty.peak_speed_rad_s, peak_v * 2.0 * PI / 0.008) < TOL);
 }
 
 fn modyn(args: &[&str]) -> std::process::Output {
