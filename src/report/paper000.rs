@@ -162,10 +162,12 @@ mod tests {
     use super::*;
     use crate::model::file::builtin;
 
-    /// The exact Q1 for a horizontal v1, from Lagrange's equation worked by hand for modules 1-3
-    /// (module 3 a point of the arm at ρ = l3 + v2): Q1 = (Σm) v̈1 + m3 v̈2 cos q1
-    /// − 2 m3 v̇2 q̇1 sin q1 − m3 ρ q̈1 sin q1 − m3 ρ q̇1² cos q1, plus the same for modules 4, 5,
-    /// which ride on the arm. At q̈ = (v̈1, 0, 0, 0, 0) only the Σm v̈1 and the q̇ terms remain.
+    /// v1 translates the whole arm along the horizontal y0 from a base fixed in the world, so the
+    /// force it needs is Newton's law for the arm as one system: Q1 = d²/dt² Σ m_i y_i (the
+    /// first moment of mass along y0), with no weight in it. That first moment is the potential
+    /// energy of the same chain under a unit "gravity" along −y0, V = Σ m_i y_i, differentiated
+    /// twice along q(t) = q + q̇ t + ½ q̈ t² by central differences: h = 1e-3 s leaves a truncation
+    /// of h² V⁗ / 12 ≈ 2e-6 N and rounding of ε V / h² ≈ 2e-8 N, so 1e-6 relative.
     #[test]
     fn exact_q1_has_no_gravity_for_the_horizontal_base_translation() {
         let c = builtin::trttr_demining();
@@ -177,6 +179,16 @@ mod tests {
         // and eq 23 still charges it with the weights
         let weights: f64 = c.modules.iter().map(|m| m.body.mass_kg).sum::<f64>() * PAPER_G;
         assert!((compare(&c, &still)[0].paper - weights).abs() < 1e-9);
-        assert!(rows[0].exact > 100.0 && rows[0].exact < 200.0, "{:?}", rows[0]);
+        // the exact Q1 is the rate of the arm's momentum along y0
+        let mut along_y = c.clone();
+        along_y.gravity_m_s2 = -nalgebra::Vector3::y();
+        let mut ws = Workspace::new(&along_y);
+        let mut first_moment = |t: f64| {
+            let q: Vec<f64> = (0..5).map(|i| point.q[i] + point.qd[i] * t + 0.5 * point.qdd[i] * t * t).collect();
+            crate::dynamics::chain::potential_energy(&mut ws, &q)
+        };
+        let h = 1e-3;
+        let momentum_rate = (first_moment(h) - 2.0 * first_moment(0.0) + first_moment(-h)) / (h * h);
+        assert!((rows[0].exact - momentum_rate).abs() < 1e-6 * momentum_rate.abs(), "{:?} vs {momentum_rate}", rows[0]);
     }
 }
