@@ -741,12 +741,16 @@ mod tests {
         for m in laws() {
             let (v, a) = (fine(&m, |k| k.qd), fine(&m, |k| k.qdd));
             assert!((v - m.peak_speed()).abs() < 1e-9 * m.peak_speed(), "{m:?}: {v} vs {}", m.peak_speed());
-            assert!(
-                (a - m.peak_acceleration()).abs() < 1e-4 * m.peak_acceleration(),
-                "{m:?}: {a} vs {}",
-                m.peak_acceleration()
-            );
-            assert!(a <= m.peak_acceleration() * (1.0 + 1e-12));
+            // nowhere above the closed form, and equal to it where the law peaks: the middle of
+            // the constant-acceleration phase [tj, ta − tj] (one instant when jerk_fraction = 1),
+            // or s = ½ − √3/6 for the quintic, where d³q/dt³ = 60 Δ/T³ (1 − 6 s + 6 s²) vanishes
+            assert!(a <= m.peak_acceleration() * (1.0 + 1e-12), "{m:?}: {a} vs {}", m.peak_acceleration());
+            let peak_at = match m.phases() {
+                Some((_, ta)) => m.start_s + 0.5 * ta,
+                None => m.start_s + m.move_s * (0.5 - 3f64.sqrt() / 6.0),
+            };
+            let at_peak = m.at(peak_at).qdd.abs();
+            assert!((at_peak - m.peak_acceleration()).abs() < 1e-12 * m.peak_acceleration(), "{m:?}: {at_peak}");
         }
         // s-curve: a_max = v_max/(fT(1 − j/2)), jerk = a_max/(j f T/2)
         let s = motion(Law::SCurve { accel_fraction: 0.3, jerk_fraction: 0.5 }, 0.0, 1.0, 0.0, 2.0);
