@@ -83,13 +83,28 @@ fn free_response_conserves_energy_and_undamped_work_is_zero() {
     }
 }
 
+/// With a constant wheel torque τ and a joint damper c, the input work integrated in the ODE is
+/// τ φ_b − ∫ c θ̇² dt; the integral is taken here by Simpson's rule over 1 ms samples of the
+/// dense output (error ~ (ω dt)⁴ / 180 of it, < 1e-9 for θ's few-rad/s swing); the run at rtol
+/// 1e-11 leaves ~1e-11 × τ φ_b in τ φ_b − W. They agree to 2e-9 of the 0.021 J the damper takes;
+/// 1e-7 leaves fifty times that.
 #[test]
-fn damping_dissipates() {
+fn damping_dissipates_what_the_joint_damper_takes() {
     let v = builtin::articulated_inspection();
-    let run = simulate(&v, &case(3, &v), None).unwrap();
+    let mut s = case(3, &v);
+    s.tolerances = Tolerances { rtol: 1e-11, atol: 1e-13 };
+    let (tau, c) = (s.inputs.wheel_torque_nm.value(0.0), s.inputs.joint_damping_nms);
+    assert!(c > 0.0 && s.inputs.wheel_damping_nms == 0.0 && s.inputs.joint_torque_nm.value(7.0) == 0.0);
+    let run = simulate(&v, &s, Some(1e-3)).unwrap();
+    let n = run.samples.len() - 1;
+    assert_eq!(n % 2, 0, "Simpson's rule wants an even number of intervals");
+    let power = |k: usize| c * run.samples[k].theta_dot_rad_s.powi(2);
+    let dt = run.samples[1].t_s - run.samples[0].t_s;
+    let dissipated =
+        dt / 3.0 * (power(0) + power(n) + (1..n).map(|k| if k % 2 == 1 { 4.0 } else { 2.0 } * power(k)).sum::<f64>());
     let last = run.samples.last().unwrap();
-    // with a constant wheel torque, the work done is τ φ_b minus what the joint damper took
-    assert!(last.input_work_j < 1.0 * last.phi_b_rad);
+    let taken = tau * last.phi_b_rad - last.input_work_j;
+    assert!(dissipated > 0.0 && (taken - dissipated).abs() < 1e-7 * dissipated, "{taken} J vs {dissipated} J");
 }
 
 #[test]
