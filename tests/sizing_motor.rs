@@ -56,10 +56,12 @@ fn seed_000_the_1ft6061_is_acceptable_with_the_papers_safety_factor() {
     assert_eq!((speed.verdict, speed.margin_percent), (Verdict::Pass, Some(0.0)));
     assert!(paper.check(CheckKind::InertiaRatio).is_none(), "no load inertia given, no ratio check");
 
-    // ranking: verified before unverified, then lighter first
+    // ranking: verified before unverified, then lighter first (an unknown mass last)
+    assert!(selection.feasible.len() > 2, "enough motors to rank");
     for pair in selection.feasible.windows(2) {
         let key = |c: &Candidate| (c.fit(), c.motor.mass_kg.unwrap_or(f64::INFINITY));
-        assert!(key(&pair[0]).0 < key(&pair[1]).0 || key(&pair[0]).1 <= key(&pair[1]).1);
+        let (a, b) = (key(&pair[0]), key(&pair[1]));
+        assert!(a.0 < b.0 || (a.0 == b.0 && a.1 <= b.1), "{} before {}", pair[0].motor.name, pair[1].motor.name);
     }
 
     // which lighter catalogue motors would also do: computed, and printed for the report
