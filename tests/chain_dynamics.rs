@@ -259,9 +259,15 @@ fn cross_check<const N: usize>(c: &Chain, q: [f64; N], qd: [f64; N], qdd: [f64; 
     let t_l = e.kinetic_energy(&qs, &qds);
     assert!((t - t_l).abs() < TOL * t_l.max(1.0));
     assert!((t - 0.5 * qds.dot(&(SMatrix::<f64, N, N>::from_fn(|i, j| m[(i, j)]) * qds))).abs() < TOL * t.max(1.0));
-    // forward ∘ inverse = identity
+    // forward ∘ inverse = identity, to round-off through M⁻¹: the factorisation's κ(M) ε |q̈| and
+    // τ's own rounding, ε |τ| / λ_min(M), with a factor 10 (κ reaches ~1e4 on the random chains;
+    // the error seen is ≤ 5e-14, far inside)
+    let eig = m.clone().symmetric_eigenvalues();
+    let (kappa, lambda_min) = (eig.max() / eig.min(), eig.min());
     let qdd_back = forward(&mut ws, &q, &qd, tau.as_slice()).unwrap().clone();
-    assert!((qdd_back - DVector::from_column_slice(&qdd)).abs().max() < 1e-9 * qdds.abs().max().max(1.0));
+    let err = (qdd_back - DVector::from_column_slice(&qdd)).abs().max();
+    let bound = 10.0 * f64::EPSILON * (kappa * qdds.abs().max() + tau.abs().max() / lambda_min);
+    assert!(err <= bound, "{err} > {bound} at κ(M) = {kappa}");
 }
 
 #[test]
