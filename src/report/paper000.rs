@@ -16,7 +16,7 @@ use crate::sim::task::builtin::TASKS;
 use crate::source::SourceFile;
 
 /// g in the paper's P_i = m_i g (eq 30: "g = 9.8 m/s2") [m/s²].
-const PAPER_G: f64 = 9.8;
+pub(crate) const PAPER_G: f64 = 9.8;
 
 /// One row of the comparison.
 #[derive(Debug, Clone, PartialEq)]

@@ -1175,6 +1175,14 @@ mod tests {
         let weights = 166.88 * 9.8;
         assert!(rel(INPUTS.screw_force_n(0.5, Weights::Included), by_hand + weights + 32.70848) < TOL_SAME);
         assert!(rel(INPUTS.screw_force_n(0.5, Weights::Excluded), by_hand + 32.70848) < TOL_SAME);
+        // eq 23 is written a second time, apart from this module, for the report's comparison
+        // (report::paper000::eq23, from the shipped model's masses and l3): its first row less
+        // the weights is this left-hand side at the model's operating point
+        let c = crate::model::file::builtin::trttr_demining();
+        let point = c.operating_point.clone().expect("shipped with one");
+        let weights = c.modules.iter().map(|m| m.body.mass_kg).sum::<f64>() * crate::report::paper000::PAPER_G;
+        let row = crate::report::paper000::eq23(&c, &point)[0] - weights;
+        assert!(rel(row, INPUTS.eq29_lhs_n(point.qd[0])) < TOL_SAME, "{row} vs {}", INPUTS.eq29_lhs_n(point.qd[0]));
     }
 
     #[test]
