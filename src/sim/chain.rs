@@ -313,7 +313,7 @@ fn run<const S: usize>(
         failed_at: None,
     };
     let mut energy_ws = Workspace::new(chain);
-    let capacity = sample_capacity(scenario.t_end_s, dt)? + 1;
+    let capacity = sample_capacity(scenario.t_end_s, dt)?;
     let mut out = ChainRun {
         t_s: Vec::with_capacity(capacity),
         dof: n,

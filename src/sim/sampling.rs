@@ -31,9 +31,10 @@ pub enum SamplingError {
     },
 }
 
-/// An upper bound on the number of samples at 0, dt, 2 dt, … within `duration_s`, plus the end:
-/// ⌈duration / dt⌉ + 1, or an error if `dt_s` is not a positive number or the bound exceeds
-/// [`MAX_SAMPLES`].
+/// Room for the samples at 0, dt, 2 dt, … within `duration_s` plus the end, ⌈duration / dt⌉ + 1,
+/// and one more: k·dt and duration / dt round independently, so a run may fit one sample more
+/// below the end than the quotient says. An error if `dt_s` is not a positive number or the
+/// count exceeds [`MAX_SAMPLES`].
 pub fn sample_capacity(duration_s: f64, dt_s: f64) -> Result<usize, SamplingError> {
     if !(dt_s.is_finite() && dt_s > 0.0) {
         return Err(SamplingError::Spacing(dt_s));
@@ -42,7 +43,7 @@ pub fn sample_capacity(duration_s: f64, dt_s: f64) -> Result<usize, SamplingErro
     if samples.is_nan() || samples > MAX_SAMPLES as f64 {
         return Err(SamplingError::TooMany { dt_s, duration_s, samples, max: MAX_SAMPLES });
     }
-    Ok(samples as usize)
+    Ok(samples as usize + 1)
 }
 
 #[cfg(test)]
@@ -51,10 +52,11 @@ mod tests {
 
     #[test]
     fn the_bound_counts_both_ends_and_refuses_what_would_not_fit() {
-        assert_eq!(sample_capacity(1.0, 0.25), Ok(5));
-        assert_eq!(sample_capacity(1.0, 0.3), Ok(5)); // 0, 0.3, 0.6, 0.9 and 1.0
-        assert_eq!(sample_capacity(0.0, 0.01), Ok(1));
-        assert_eq!(sample_capacity(999_999.0, 1.0), Ok(MAX_SAMPLES));
+        // the count, and one to spare
+        assert_eq!(sample_capacity(1.0, 0.25), Ok(5 + 1));
+        assert_eq!(sample_capacity(1.0, 0.3), Ok(5 + 1)); // 0, 0.3, 0.6, 0.9 and 1.0
+        assert_eq!(sample_capacity(0.0, 0.01), Ok(1 + 1));
+        assert_eq!(sample_capacity(999_999.0, 1.0), Ok(MAX_SAMPLES + 1));
         assert!(sample_capacity(1_000_000.0, 1.0).is_err());
         for dt in [0.0, -1.0, f64::NAN, f64::INFINITY] {
             assert!(matches!(sample_capacity(1.0, dt), Err(SamplingError::Spacing(_))), "{dt}");

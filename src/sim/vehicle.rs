@@ -211,7 +211,7 @@ pub fn simulate(vehicle: &Vehicle, scenario: &Scenario, sample_dt_s: Option<f64>
         init.psi_rad,
         0.0,
     ]);
-    let mut samples = Vec::with_capacity(sample_capacity(t_end, dt)? + 1);
+    let mut samples = Vec::with_capacity(sample_capacity(t_end, dt)?);
     samples.push(Sample::new(vehicle, 0.0, &y));
     // pieces between the inputs' discontinuities, so that no step straddles one
     let mut breaks: Vec<f64> = [scenario.inputs.wheel_torque_nm, scenario.inputs.joint_torque_nm]
