@@ -113,3 +113,16 @@ impl Vehicle {
         Vehicle { wheel_energy, ..self.clone() }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `key` and serde spell the model file's `wheel_energy` values once each: they must agree.
+    #[test]
+    fn wheel_energy_keys_are_the_file_values() {
+        for mode in [WheelEnergy::Inertia, WheelEnergy::Appendix] {
+            assert_eq!(serde_json::to_value(mode).unwrap(), mode.key());
+        }
+    }
+}
