@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Reference dynamics of the benchmark chains, computed by Pinocchio.
 
-Writes tests/data/pinocchio_reference.json, which tests/pinocchio_equivalence.rs compares
+Writes crates/modyn/tests/data/pinocchio_reference.json, which crates/modyn/tests/pinocchio_equivalence.rs compares
 with modyn's chain algorithms. Every number in that file comes out of this script running
 Pinocchio (pin==4.1.0, the wheel the performance anchors pinned); none is typed in.
 
@@ -59,7 +59,7 @@ import pinocchio as pin
 ANCHORS = "/work/shared/bench/anchors/models"
 DEFAULT_MODELS = ["trttr", "trttrr", "r6"]
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_OUT = os.path.join(os.path.dirname(HERE), "tests", "data", "pinocchio_reference.json")
+DEFAULT_OUT = os.path.join(os.path.dirname(HERE), "crates", "modyn", "tests", "data", "pinocchio_reference.json")
 SEED = 20261214
 STATES = 5
 Q_REVOLUTE = math.pi
@@ -180,7 +180,7 @@ def reference(name, urdf, seed, states):
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("models", nargs="*", help=f"URDF paths or anchor model names (default: {' '.join(DEFAULT_MODELS)})")
-    p.add_argument("--out", default=DEFAULT_OUT, help="output JSON (default: tests/data/pinocchio_reference.json)")
+    p.add_argument("--out", default=DEFAULT_OUT, help="output JSON (default: crates/modyn/tests/data/pinocchio_reference.json)")
     p.add_argument("--seed", type=int, default=SEED)
     p.add_argument("--states", type=int, default=STATES)
     args = p.parse_args()

@@ -1,0 +1,119 @@
+//! `modyn simulate MODEL --scenario FILE [--sample-dt-s DT] [--format csv|json] [--out DIR]`.
+
+use std::path::Path;
+
+use super::{CsvOrJson, UserError};
+use modyn::model::Model;
+use modyn::report::vehicle::{Labelled, run_csv, run_json, write_plots};
+use modyn::sim::vehicle::simulate;
+
+pub fn run(
+    model_path: &Path,
+    scenario_path: &Path,
+    sample_dt_s: Option<f64>,
+    format: CsvOrJson,
+    out: Option<&Path>,
+) -> anyhow::Result<()> {
+    if let Some(dt) = sample_dt_s.filter(|dt| !(dt.is_finite() && *dt > 0.0)) {
+        return Err(UserError(format!("--sample-dt-s {dt}: expected a positive number of seconds")).into());
+    }
+    let v = match super::load_model(model_path)? {
+        Model::Vehicle(v) => v,
+        Model::Chain(c) => return chain(&c, model_path, scenario_path, sample_dt_s, format, out),
+    };
+    let scenario = modyn::sim::scenario::load(scenario_path, &v)?;
+    let run = simulate(&v, &scenario, sample_dt_s)?;
+    let text = match format {
+        CsvOrJson::Csv => run_csv(&run),
+        CsvOrJson::Json => serde_json::to_string_pretty(&run_json(&v, &scenario, &run))? + "\n",
+    };
+    let a = run.energy_audit;
+    let summary = format!(
+        "{}: {} s simulated, {} RHS evaluations, {} steps ({} rejected), {:.3} ms; energy audit max |E − E(0) − W| = {:.3e} J ({:.2e} of max E)",
+        scenario.name,
+        scenario.t_end_s,
+        run.stats.rhs_evaluations,
+        run.stats.accepted_steps,
+        run.stats.rejected_steps,
+        run.wall_time_s * 1e3,
+        a.max_abs_residual_j,
+        a.max_relative_residual
+    );
+    deliver(
+        out,
+        &scenario.name,
+        format,
+        &text,
+        &summary,
+        &[model_path, scenario_path],
+        &["trajectory", "angles", "energy"],
+        |dir| write_plots(dir, &scenario.name, &scenario.name, &[Labelled { label: &v.name, vehicle: &v, run: &run }]),
+    )
+}
+
+/// Sends a run's outputs where they go: without `--out`, the data to standard output and the
+/// summary to standard error; with it, `{name}.{csv|json}` and the plots `plots` writes into the
+/// directory — after checking that none of those files is one of `inputs`.
+#[allow(clippy::too_many_arguments)] // each is one piece of one command's output
+fn deliver(
+    out: Option<&Path>,
+    name: &str,
+    format: CsvOrJson,
+    text: &str,
+    summary: &str,
+    inputs: &[&Path],
+    plot_names: &[&str],
+    plots: impl FnOnce(&Path) -> Result<Vec<std::path::PathBuf>, modyn::report::plot::PlotError>,
+) -> anyhow::Result<()> {
+    let Some(dir) = out else {
+        super::emit(text)?;
+        eprintln!("{summary}");
+        return Ok(());
+    };
+    let ext = if format == CsvOrJson::Csv { "csv" } else { "json" };
+    let data = dir.join(format!("{name}.{ext}"));
+    modyn::io::ensure_not_input(&data, inputs)?;
+    for plot in plot_names {
+        let svg = dir.join(format!("{name}-{plot}.svg"));
+        modyn::io::ensure_not_input(&svg, inputs)?;
+        modyn::io::ensure_not_input(&modyn::report::plot::png_path(&svg), inputs)?;
+    }
+    modyn::io::write_atomic(&data, text.as_bytes())?;
+    let mut report = format!("{summary}\nwrote {}\n", data.display());
+    for p in plots(dir)? {
+        report += &format!("wrote {}\n", p.display());
+    }
+    super::warn_if_png_lacks_text();
+    super::emit(&report)
+}
+
+/// `simulate` for a serial chain: forward dynamics under the scenario's forces and damping.
+fn chain(
+    c: &modyn::model::Chain,
+    model_path: &Path,
+    scenario_path: &Path,
+    sample_dt_s: Option<f64>,
+    format: CsvOrJson,
+    out: Option<&Path>,
+) -> anyhow::Result<()> {
+    use modyn::report::chain::{run_csv, run_json, write_plots};
+    let scenario = modyn::sim::chain::load(scenario_path, c)?;
+    let run = modyn::sim::chain::simulate(c, &scenario, sample_dt_s)?;
+    let text = match format {
+        CsvOrJson::Csv => run_csv(c, &run),
+        CsvOrJson::Json => serde_json::to_string_pretty(&run_json(c, &run))? + "\n",
+    };
+    let summary = format!(
+        "{}: {} s simulated, {} RHS evaluations, {} steps ({} rejected), {:.3} ms; energy audit {:.2e} (relative)",
+        scenario.name,
+        scenario.t_end_s,
+        run.stats.rhs_evaluations,
+        run.stats.accepted_steps,
+        run.stats.rejected_steps,
+        run.wall_time_s * 1e3,
+        run.energy_drift
+    );
+    deliver(out, &scenario.name, format, &text, &summary, &[model_path, scenario_path], &["motion", "energy"], |dir| {
+        write_plots(dir, &scenario.name, c, &run)
+    })
+}
