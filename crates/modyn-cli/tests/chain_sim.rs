@@ -1,5 +1,6 @@
 //! Forward simulation of serial chains: energy conservation, a closed form, bad scenarios.
 
+use modyn::model::ChainModel;
 use modyn::model::file::builtin;
 use modyn::sim::chain::{self, ChainScenario, simulate};
 use modyn::sim::inputs::Program;
@@ -25,7 +26,7 @@ fn free_motion_conserves_energy_on_every_shipped_chain() {
             s.position[i] = 0.1 * (i as f64 + 1.0);
             s.velocity[i] = 0.3 * (-1f64).powi(i as i32);
         }
-        let run = simulate(&c, &s, Some(0.05)).unwrap();
+        let run = simulate(&ChainModel::compile(&c), &s, Some(0.05)).unwrap();
         assert!(run.energy_drift < 1e-9, "{name}: drift {}", run.energy_drift);
         assert!(run.input_work_j.iter().all(|&w| w == 0.0));
     }
@@ -38,7 +39,7 @@ fn damping_and_forces_balance_the_energy_too() {
     s.force[1] = Program::Sine { amplitude: 0.5, frequency_hz: 0.7, phase_deg: 0.0, offset: 0.0 };
     s.force[2] = Program::Step { at_s: 1.0, before: 0.0, after: 0.2 };
     s.damping = vec![0.05; c.dof()];
-    let run = simulate(&c, &s, None).unwrap();
+    let run = simulate(&ChainModel::compile(&c), &s, None).unwrap();
     assert!(run.energy_drift < 1e-9, "{}", run.energy_drift);
     assert!(run.input_work_j.last().unwrap().abs() > 1e-3);
 }
@@ -56,7 +57,7 @@ fn small_pendulum_swings_with_the_textbook_period() {
     s.t_end_s = 2.0 * period;
     s.tolerances = Tolerances { rtol: 1e-12, atol: 1e-16 };
     s.method = Method::Dop853;
-    let run = simulate(&c, &s, Some(period / 200.0)).unwrap();
+    let run = simulate(&ChainModel::compile(&c), &s, Some(period / 200.0)).unwrap();
     // q = A cos ωt and q̇ = −A ω sin ωt at every sample over two periods. The linearisation's own
     // error is the period's θ²/16 = 6e-10, a phase lag of 2·2π·6e-10 ≈ 8e-9 rad after two
     // periods (the third harmonic, A³/192, is smaller still); the integrator's, ~1e-12. 1e-7 of

@@ -7,6 +7,7 @@ use std::process::{Command, Output};
 
 use modyn::dynamics::chain::{Workspace, rnea};
 use modyn::model::Chain;
+use modyn::model::ChainModel;
 use modyn::model::file::builtin;
 use modyn::sim::inverse::{InverseError, InverseRun, TaskForces, inverse};
 use modyn::sim::sampling::SamplingError;
@@ -48,7 +49,7 @@ fn lifting_a_mass_takes_m_g_dh_and_the_forces_are_m_g_plus_m_a() {
     let c = chain("lift.toml");
     let m = c.modules[0].body.mass_kg;
     let t = shipped_task("tasks/lift.toml", &c);
-    let r = inverse(&c, &t, 0.01).unwrap();
+    let r = inverse(&ChainModel::compile(&c), &t, 0.01).unwrap();
     let s = r.modules[0].summary;
     let (dh, big_t, f, hold) = (0.5, 2.0, 0.25, 0.5);
     assert!(rel(s.net_work_j, m * G * dh) < 1e-12, "net work {} vs m g Δh {}", s.net_work_j, m * G * dh);
@@ -87,7 +88,7 @@ fn braking_faster_than_gravity_is_negative_power() {
     let c = chain("lift.toml");
     let m = c.modules[0].body.mass_kg;
     let (dh, big_t, f) = (0.5, 0.3, 0.25);
-    let r = inverse(&c, &task_for(&c, &lift_task(dh, big_t, f, 0.4)), 0.01).unwrap();
+    let r = inverse(&ChainModel::compile(&c), &task_for(&c, &lift_task(dh, big_t, f, 0.4)), 0.01).unwrap();
     let s = r.modules[0].summary;
     let v_max = dh / (big_t * (1.0 - f));
     let a = v_max / (f * big_t);
@@ -123,7 +124,7 @@ fn pendulum_swing_up_against_the_closed_forms() {
             "duration_s = 1.2\n[[motions]]\nmodule = \"q\"\nlaw = \"quintic\"\nfrom = 0.0\nto = {dq}\nstart_s = 0.1\nmove_s = {big_t}\n"
         ),
     );
-    let r = inverse(&c, &t, 0.01).unwrap();
+    let r = inverse(&ChainModel::compile(&c), &t, 0.01).unwrap();
     let closed = |time: f64| {
         let k = t.kinematics(0, time);
         (inertia * k.qdd + m * G * l * k.q.sin(), k.qd)
@@ -167,7 +168,7 @@ fn the_peak_can_be_the_holding_torque_at_the_very_end() {
         "duration_s = 2.0\n[[motions]]\nmodule = \"q\"\nlaw = \"trapezoid\"\nfrom = 0.0\n\
          to = 1.5707963267948966\nstart_s = 0.0\nmove_s = 2.0\naccel_fraction = 0.25\n",
     );
-    let r = inverse(&c, &t, 0.1).unwrap();
+    let r = inverse(&ChainModel::compile(&c), &t, 0.1).unwrap();
     let hold = 1.0 * G * 0.5;
     assert!(rel(*r.modules[0].force.last().unwrap(), hold) < 1e-15);
     assert!(rel(r.modules[0].summary.peak_abs_force, hold) < 1e-15, "{:?}", r.modules[0].summary);
@@ -192,7 +193,7 @@ fn assert_energy_balance(name: &str, r: &InverseRun) {
 fn the_work_of_the_drives_is_the_change_in_energy() {
     for (path, model, _) in modyn::sim::task::builtin::TASKS {
         let c = chain(model);
-        let r = inverse(&c, &shipped_task(path, &c), 0.01).unwrap();
+        let r = inverse(&ChainModel::compile(&c), &shipped_task(path, &c), 0.01).unwrap();
         assert_energy_balance(path, &r);
     }
     let c = chain("six-module.toml");
@@ -212,7 +213,7 @@ fn the_work_of_the_drives_is_the_change_in_energy() {
             0.7 - 0.3 * i as f64
         );
     }
-    let r = inverse(&c, &task_for(&c, &text), 0.01).unwrap();
+    let r = inverse(&ChainModel::compile(&c), &task_for(&c, &text), 0.01).unwrap();
     assert_energy_balance("six-module", &r);
 }
 
@@ -222,9 +223,9 @@ fn the_work_of_the_drives_is_the_change_in_energy() {
 fn the_totals_do_not_depend_on_the_sample_spacing() {
     let c = chain("trttr-demining.toml");
     let t = shipped_task("tasks/trttr-demining.toml", &c);
-    let base = inverse(&c, &t, 0.01).unwrap();
+    let base = inverse(&ChainModel::compile(&c), &t, 0.01).unwrap();
     for dt in [0.1, 0.0037, 1.0] {
-        let r = inverse(&c, &t, dt).unwrap();
+        let r = inverse(&ChainModel::compile(&c), &t, dt).unwrap();
         assert!(r.quadrature_pieces != base.quadrature_pieces);
         for (a, b) in r.modules.iter().zip(&base.modules) {
             let (sa, sb) = (a.summary, b.summary);
@@ -243,14 +244,15 @@ fn the_totals_do_not_depend_on_the_sample_spacing() {
 fn the_samples_are_rnea_at_the_tasks_state() {
     let c = chain("trttr-demining.toml");
     let t = shipped_task("tasks/trttr-demining.toml", &c);
-    let r = inverse(&c, &t, 0.05).unwrap();
+    let r = inverse(&ChainModel::compile(&c), &t, 0.05).unwrap();
     assert_eq!(r.t_s.len(), 65);
     assert_eq!((r.t_s[0], *r.t_s.last().unwrap()), (0.0, 3.2));
-    let mut ws = Workspace::new(&c);
+    let model = ChainModel::compile(&c);
+    let mut ws = Workspace::new(&model);
     let (mut q, mut qd, mut qdd) = ([0.0; 5], [0.0; 5], [0.0; 5]);
     for (k, &time) in r.t_s.iter().enumerate() {
         t.state(time, &mut q, &mut qd, &mut qdd);
-        let tau = rnea(&mut ws, &q, &qd, &qdd);
+        let tau = rnea(&model, &mut ws, &q, &qd, &qdd);
         for (i, m) in r.modules.iter().enumerate() {
             assert_eq!((m.position[k], m.velocity[k], m.acceleration[k]), (q[i], qd[i], qdd[i]));
             assert_eq!(m.force[k], tau[i]);
@@ -281,7 +283,7 @@ fn the_samples_are_rnea_at_the_tasks_state() {
 fn in_the_sequential_task_each_module_works_only_during_its_move() {
     let c = chain("trttr-demining.toml");
     let seq = shipped_task("tasks/trttr-demining-sequential.toml", &c);
-    let r = inverse(&c, &seq, 0.01).unwrap();
+    let r = inverse(&ChainModel::compile(&c), &seq, 0.01).unwrap();
     for (i, m) in r.modules.iter().enumerate() {
         let motion = seq.motion_of(i).unwrap();
         for (k, &time) in r.t_s.iter().enumerate() {
@@ -290,7 +292,7 @@ fn in_the_sequential_task_each_module_works_only_during_its_move() {
             }
         }
     }
-    let together = inverse(&c, &shipped_task("tasks/trttr-demining.toml", &c), 0.01).unwrap();
+    let together = inverse(&ChainModel::compile(&c), &shipped_task("tasks/trttr-demining.toml", &c), 0.01).unwrap();
     assert!(together.modules[0].summary.peak_abs_force > r.modules[0].summary.peak_abs_force);
     // the same start and end pose: the same total work
     assert!((together.energy.net_work_j - r.energy.net_work_j).abs() < 1e-10);
@@ -302,7 +304,7 @@ fn holding_a_pose_costs_no_work() {
     let c = chain("planar-2link.toml");
     let (q1, q2) = (0.3f64, -0.7f64);
     let t = task_for(&c, &format!("duration_s = 1.0\n[initial]\nq1 = {q1}\nq2 = {q2}\n"));
-    let r = inverse(&c, &t, 0.1).unwrap();
+    let r = inverse(&ChainModel::compile(&c), &t, 0.1).unwrap();
     let (m1, m2, l1, lc1, lc2) = (2.0, 1.5, 1.0, 0.5, 0.4);
     let g2 = m2 * lc2 * G * (q1 + q2).cos();
     let g1 = (m1 * lc1 + m2 * l1) * G * q1.cos() + g2;
@@ -318,10 +320,19 @@ fn holding_a_pose_costs_no_work() {
 fn bad_spacing_and_a_task_for_another_chain_are_refused() {
     let c = chain("lift.toml");
     let t = shipped_task("tasks/lift.toml", &c);
-    assert!(matches!(inverse(&c, &t, 0.0), Err(InverseError::Sampling(SamplingError::Spacing(_)))));
-    assert!(matches!(inverse(&c, &t, -1.0), Err(InverseError::Sampling(SamplingError::Spacing(_)))));
-    assert!(matches!(inverse(&c, &t, 1e-9), Err(InverseError::Sampling(SamplingError::TooMany { .. }))));
-    let err = inverse(&chain("pendulum.toml"), &t, 0.01).unwrap_err();
+    assert!(matches!(
+        inverse(&ChainModel::compile(&c), &t, 0.0),
+        Err(InverseError::Sampling(SamplingError::Spacing(_)))
+    ));
+    assert!(matches!(
+        inverse(&ChainModel::compile(&c), &t, -1.0),
+        Err(InverseError::Sampling(SamplingError::Spacing(_)))
+    ));
+    assert!(matches!(
+        inverse(&ChainModel::compile(&c), &t, 1e-9),
+        Err(InverseError::Sampling(SamplingError::TooMany { .. }))
+    ));
+    let err = inverse(&ChainModel::compile(&chain("pendulum.toml")), &t, 0.01).unwrap_err();
     assert!(matches!(err, InverseError::WrongChain { .. }), "{err}");
     assert!(matches!(TaskForces::new(&chain("pendulum.toml"), &t), Err(InverseError::WrongChain { .. })));
 }

@@ -4,6 +4,7 @@
 
 use std::f64::consts::PI;
 
+use modyn::model::ChainModel;
 use modyn::model::drive::Drive;
 use modyn::model::file::builtin;
 use modyn::sim::inverse::inverse;
@@ -21,7 +22,7 @@ const TOL: f64 = 1e-12;
 /// Inverse dynamics of `chain` along `tasks/trttr-demining.toml`, every 10 ms.
 fn shipped_task_run(chain: &modyn::model::Chain) -> modyn::sim::inverse::InverseRun {
     let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../..")).join("tasks/trttr-demining.toml");
-    inverse(chain, &modyn::sim::task::load(&path, chain).unwrap(), 0.01).unwrap()
+    inverse(&ChainModel::compile(chain), &modyn::sim::task::load(&path, chain).unwrap(), 0.01).unwrap()
 }
 
 #[test]

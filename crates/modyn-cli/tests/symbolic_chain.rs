@@ -4,12 +4,11 @@
 //! closed forms come out exactly as the textbooks write them (structural equality of canonical
 //! forms, not numbers).
 
-use modyn::dynamics::chain::{
-    CoriolisWorkspace, Workspace, coriolis_matrix, crba, gravity, kinetic_energy, potential_energy, rnea,
-};
-use modyn::dynamics::symbolic::{ChainEquations, Expr, Rational, SymbolicError, Var, derive_chain};
+use modyn::dynamics::chain::{Workspace, coriolis_matrix, crba, gravity, kinetic_energy, potential_energy, rnea};
+use modyn::model::ChainModel;
 use modyn::model::{Chain, JointKind, Model, load};
 use modyn::samples::SplitMix64;
+use modyn::symbolic::{ChainEquations, Expr, Rational, SymbolicError, Var, derive_chain};
 
 /// The closed forms and the recursions each take a few hundred rounded flops on O(1) numbers, so
 /// they agree to ~1e-15 relative; 1e-12 relative to the largest entry of the quantity leaves
@@ -64,8 +63,9 @@ fn symbolic_equals_numeric_for_every_chain_model() {
     assert!(derived().len() >= 6, "expected the shipped chain models, found {}", derived().len());
     for (chain, eq) in derived() {
         let n = chain.dof();
-        let mut ws = Workspace::new(chain);
-        let mut cw = CoriolisWorkspace::new(chain);
+        let model = ChainModel::compile(chain);
+        let mut ws = Workspace::new(&model);
+        let mut cw = Workspace::new(&model);
         let mut rng = SplitMix64(7);
         // the weight of the whole chain times 1 m: the scale of V, which can cross 0
         let weight_m = chain.total_mass_kg() * chain.gravity_m_s2.norm();
@@ -84,19 +84,25 @@ fn symbolic_equals_numeric_for_every_chain_model() {
                 "tau",
                 name,
                 &eq.tau.iter().map(ev).collect::<Vec<_>>(),
-                rnea(&mut ws, &q, &qd, &qdd).as_slice(),
+                rnea(&model, &mut ws, &q, &qd, &qdd).as_slice(),
                 0.0,
             );
             // nalgebra is column-major, M and C symmetric / compared transposed accordingly
-            let m_num: Vec<f64> = crba(&mut ws, &q).transpose().as_slice().to_vec();
+            let m_num: Vec<f64> = crba(&model, &mut ws, &q).transpose().as_slice().to_vec();
             close("M", name, &flat(&eq.mass), &m_num, 0.0);
-            let c_num: Vec<f64> = coriolis_matrix(&mut cw, &q, &qd).transpose().as_slice().to_vec();
+            let c_num: Vec<f64> = coriolis_matrix(&model, &mut cw, &q, &qd).transpose().as_slice().to_vec();
             let c_scale =
                 m_num.iter().fold(0.0f64, |a, x| a.max(x.abs())) * qd.iter().fold(0.0f64, |a, x| a.max(x.abs()));
             close("C", name, &flat(&eq.coriolis), &c_num, c_scale);
-            close("g", name, &eq.gravity.iter().map(ev).collect::<Vec<_>>(), gravity(&mut ws, &q).as_slice(), weight_m);
-            close("T", name, &[ev(&eq.kinetic_energy)], &[kinetic_energy(&mut ws, &q, &qd)], 0.0);
-            close("V", name, &[ev(&eq.potential_energy)], &[potential_energy(&mut ws, &q)], weight_m);
+            close(
+                "g",
+                name,
+                &eq.gravity.iter().map(ev).collect::<Vec<_>>(),
+                gravity(&model, &mut ws, &q).as_slice(),
+                weight_m,
+            );
+            close("T", name, &[ev(&eq.kinetic_energy)], &[kinetic_energy(&model, &mut ws, &q, &qd)], 0.0);
+            close("V", name, &[ev(&eq.potential_energy)], &[potential_energy(&model, &q)], weight_m);
         }
     }
 }

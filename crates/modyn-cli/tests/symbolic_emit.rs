@@ -10,10 +10,11 @@
 use std::path::Path;
 use std::process::Command;
 
-use modyn::dynamics::chain::{CoriolisWorkspace, Workspace, coriolis_matrix, crba, gravity};
-use modyn::dynamics::symbolic::{Language, chain_code, emit};
+use modyn::dynamics::chain::{Workspace, coriolis_matrix, crba, gravity};
+use modyn::model::ChainModel;
 use modyn::model::{Chain, JointKind, Model, load};
 use modyn::samples::SplitMix64;
+use modyn::symbolic::{Language, chain_code, emit};
 
 /// The generated code does the engine's arithmetic with the model's numbers folded in (or passed
 /// as parameters) and exact identities such as x · 1 = x applied, and its literals are printed
@@ -56,14 +57,15 @@ fn states(c: &Chain) -> Vec<(Vec<f64>, Vec<f64>)> {
 
 /// M (row-major), C (row-major), g at each state by the numeric engine, concatenated.
 fn numeric(c: &Chain) -> Vec<Vec<f64>> {
-    let mut ws = Workspace::new(c);
-    let mut cw = CoriolisWorkspace::new(c);
+    let model = ChainModel::compile(c);
+    let mut ws = Workspace::new(&model);
+    let mut cw = Workspace::new(&model);
     states(c)
         .iter()
         .map(|(q, qd)| {
-            let mut out: Vec<f64> = crba(&mut ws, q).transpose().as_slice().to_vec();
-            out.extend_from_slice(coriolis_matrix(&mut cw, q, qd).transpose().as_slice());
-            out.extend_from_slice(gravity(&mut ws, q).as_slice());
+            let mut out: Vec<f64> = crba(&model, &mut ws, q).transpose().as_slice().to_vec();
+            out.extend_from_slice(coriolis_matrix(&model, &mut cw, q, qd).transpose().as_slice());
+            out.extend_from_slice(gravity(&model, &mut ws, q).as_slice());
             out
         })
         .collect()

@@ -14,11 +14,11 @@
 use std::hint::black_box;
 use std::time::Instant;
 
+use modyn::dynamics::chain::tape::InverseTape;
 use modyn::dynamics::chain::{
-    CoriolisWorkspace, Workspace, bias, coriolis_matrix, crba, forward, gravity, kinetic_energy, potential_energy, rnea,
+    Workspace, bias, coriolis_matrix, crba, forward, gravity, kinetic_energy, potential_energy, rnea,
 };
-use modyn::dynamics::tape::InverseTape;
-use modyn::model::{Chain, JointKind, Model};
+use modyn::model::{Chain, ChainModel, JointKind, Model};
 use modyn::samples::SplitMix64;
 use modyn::sim::inverse::{TaskForces, inverse};
 
@@ -72,68 +72,63 @@ fn time(algorithms: &mut [Algorithm], reps: usize, calls: usize) -> Vec<f64> {
         .collect()
 }
 
-fn algorithms<'a>(chain: &'a Chain, s: &'a Samples, only_scaling: bool) -> Vec<Algorithm<'a>> {
-    let mut ws = Workspace::new(chain);
+fn algorithms<'a>(model: &'a ChainModel, s: &'a Samples, only_scaling: bool) -> Vec<Algorithm<'a>> {
+    let mut ws = Workspace::new(model);
     let mut ws2 = ws.clone();
     let mut out: Vec<Algorithm> = vec![
         (
             "rnea",
             Box::new(move |j| {
-                black_box(rnea(&mut ws, black_box(&s.q[j]), &s.v[j], &s.a[j]));
+                black_box(rnea(model, &mut ws, black_box(&s.q[j]), &s.v[j], &s.a[j]));
             }),
         ),
         (
             "crba",
             Box::new(move |j| {
-                black_box(crba(&mut ws2, black_box(&s.q[j])));
+                black_box(crba(model, &mut ws2, black_box(&s.q[j])));
             }),
         ),
     ];
     if only_scaling {
         return out;
     }
-    let (mut w3, mut w4, mut w5, mut w6, mut w7) = (
-        Workspace::new(chain),
-        Workspace::new(chain),
-        Workspace::new(chain),
-        Workspace::new(chain),
-        Workspace::new(chain),
-    );
-    let mut cw = CoriolisWorkspace::new(chain);
+    let (mut w3, mut w4, mut w5, mut w6) =
+        (Workspace::new(model), Workspace::new(model), Workspace::new(model), Workspace::new(model));
+    let mut cw = Workspace::new(model);
     out.push((
         "forward",
         Box::new(move |j| {
-            black_box(forward(&mut w3, black_box(&s.q[j]), &s.v[j], &s.tau[j]).expect("SPD"));
+            black_box(forward(model, &mut w3, black_box(&s.q[j]), &s.v[j], &s.tau[j]).expect("SPD"));
         }),
     ));
     out.push((
         "coriolis_matrix",
         Box::new(move |j| {
-            black_box(coriolis_matrix(&mut cw, black_box(&s.q[j]), &s.v[j]));
+            black_box(coriolis_matrix(model, &mut cw, black_box(&s.q[j]), &s.v[j]));
         }),
     ));
     out.push((
         "nle",
         Box::new(move |j| {
-            black_box(bias(&mut w4, black_box(&s.q[j]), &s.v[j]));
+            black_box(bias(model, &mut w4, black_box(&s.q[j]), &s.v[j]));
         }),
     ));
     out.push((
         "gravity",
         Box::new(move |j| {
-            black_box(gravity(&mut w5, black_box(&s.q[j])));
+            black_box(gravity(model, &mut w5, black_box(&s.q[j])));
         }),
     ));
     out.push((
         "kinetic_energy",
         Box::new(move |j| {
-            black_box(kinetic_energy(&mut w6, black_box(&s.q[j]), &s.v[j]));
+            black_box(kinetic_energy(model, &mut w6, black_box(&s.q[j]), &s.v[j]));
         }),
     ));
     out.push((
         "potential_energy",
         Box::new(move |j| {
-            black_box(potential_energy(&mut w7, black_box(&s.q[j])));
+            black_box(potential_energy(model, black_box(&s.q[j])));
         }),
     ));
     out
@@ -163,7 +158,8 @@ fn along_task(root: &std::path::Path, reps: usize, calls: usize) -> Vec<String> 
     let mut tape = InverseTape::new(&chain);
     let mut tau_tape = vec![0.0; 1000 * n];
     let mut tau_rnea = vec![0.0; 1000 * n];
-    let mut ws = Workspace::new(&chain);
+    let model = ChainModel::compile(&chain);
+    let mut ws = Workspace::new(&model);
     let mut algs: Vec<Algorithm> = vec![
         (
             "inverse_along_task_1000_samples",
@@ -185,7 +181,7 @@ fn along_task(root: &std::path::Path, reps: usize, calls: usize) -> Vec<String> 
                 for (k, out) in tau_rnea.chunks_exact_mut(n).enumerate() {
                     let row = k * n..(k + 1) * n;
                     out.copy_from_slice(
-                        rnea(&mut ws, black_box(&q[row.clone()]), &qd[row.clone()], &qdd[row]).as_slice(),
+                        rnea(&model, &mut ws, black_box(&q[row.clone()]), &qd[row.clone()], &qdd[row]).as_slice(),
                     );
                 }
                 black_box(&tau_rnea);
@@ -194,7 +190,7 @@ fn along_task(root: &std::path::Path, reps: usize, calls: usize) -> Vec<String> 
         (
             "inverse_analysis_1000_samples",
             Box::new(|_| {
-                black_box(inverse(&chain, &task, dt).expect("runs"));
+                black_box(inverse(&model, &task, dt).expect("runs"));
             }),
         ),
     ];
@@ -227,7 +223,8 @@ fn main() {
             panic!("{name} is a chain model");
         };
         let s = samples(&chain, 1000);
-        let mut algs = algorithms(&chain, &s, false);
+        let model = ChainModel::compile(&chain);
+        let mut algs = algorithms(&model, &s, false);
         if let Some(wanted) = &algorithms_wanted {
             algs.retain(|(alg, _)| wanted.split(',').any(|w| w == *alg));
         }
@@ -244,7 +241,8 @@ fn main() {
     for n in growth {
         let chain = modyn::samples::serial_chain(n);
         let s = samples(&chain, 1000);
-        let mut algs = algorithms(&chain, &s, true);
+        let model = ChainModel::compile(&chain);
+        let mut algs = algorithms(&model, &s, true);
         let calls = if quick { 100 } else { (200_000_000 / (n * n * 10)).clamp(10_000, 1_000_000) };
         let names: Vec<&str> = algs.iter().map(|a| a.0).collect();
         for (alg, ns) in names.iter().zip(time(&mut algs, reps, calls)) {

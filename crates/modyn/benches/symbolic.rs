@@ -9,8 +9,8 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use modyn::dynamics::symbolic::derive_chain;
 use modyn::model::{Model, load};
+use modyn::symbolic::derive_chain;
 
 fn median_ms(chain: &modyn::model::Chain, reps: usize) -> f64 {
     derive_chain(chain).expect("the shipped chains derive"); // warm-up

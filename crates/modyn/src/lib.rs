@@ -47,11 +47,11 @@
 
 pub mod dynamics;
 pub mod io;
+pub mod math;
 pub mod model;
 pub mod report;
 pub mod samples;
 pub mod sim;
 pub mod sizing;
 pub mod source;
-pub mod spatial;
-pub mod trig;
+pub mod symbolic;

@@ -3,9 +3,10 @@
 //! automatic differentiation (no spatial algebra involved).
 
 use modyn::dynamics::chain::{
-    CoriolisWorkspace, Workspace, bias, coriolis_matrix, crba, forward, gravity, kinetic_energy, potential_energy, rnea,
+    Workspace, bias, coriolis_matrix, crba, forward, gravity, kinetic_energy, potential_energy, rnea,
 };
 use modyn::dynamics::lagrange::{KineticEnergy, coriolis_matrix as christoffel, mass_matrix, mass_matrix_rate};
+use modyn::model::ChainModel;
 use modyn::model::{Body, Chain, ChainModule, JointKind};
 use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, SMatrix, SVector, Vector3};
 use num_dual::{Dual, DualNum, gradient};
@@ -70,26 +71,28 @@ fn pendulum_closed_form() {
         vec![module("q", JointKind::Rotation, [0.0, 0.0, 1.0], [0.0; 3], [0.0; 3], body(m, [l, 0.0, 0.0], [i; 3]))],
         [0.0, -G, 0.0],
     );
-    let mut ws = Workspace::new(&c);
+    let model = ChainModel::compile(&c);
+    let mut ws = Workspace::new(&model);
     let (q, qd, qdd) = (0.4, -1.1, 2.3);
-    let tau = rnea(&mut ws, &[q], &[qd], &[qdd])[0];
+    let tau = rnea(&model, &mut ws, &[q], &[qd], &[qdd])[0];
     let expect = (i + m * l * l) * qdd + m * G * l * q.cos();
     assert!((tau - expect).abs() < 1e-13, "{tau} vs {expect}");
-    assert!((crba(&mut ws, &[q])[(0, 0)] - (i + m * l * l)).abs() < 1e-15);
-    assert!((potential_energy(&mut ws, &[q]) - m * G * l * q.sin()).abs() < 1e-14);
+    assert!((crba(&model, &mut ws, &[q])[(0, 0)] - (i + m * l * l)).abs() < 1e-15);
+    assert!((potential_energy(&model, &[q]) - m * G * l * q.sin()).abs() < 1e-14);
 }
 
 #[test]
 fn two_link_arm_closed_forms() {
     let (l1, lc1, lc2, m1, m2, i1, i2) = (1.0, 0.5, 0.4, 2.0, 1.5, 0.17, 0.08);
     let c = two_link(l1, lc1, lc2, m1, m2, i1, i2);
-    let mut ws = Workspace::new(&c);
+    let model = ChainModel::compile(&c);
+    let mut ws = Workspace::new(&model);
     let (q, qd, qdd) = ([0.3, -0.8], [1.2, 0.7], [-0.4, 2.0]);
     let c2 = q[1].cos();
     let m11 = i1 + i2 + m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2.0 * l1 * lc2 * c2);
     let m12 = i2 + m2 * (lc2 * lc2 + l1 * lc2 * c2);
     let m22 = i2 + m2 * lc2 * lc2;
-    let mass = crba(&mut ws, &q).clone();
+    let mass = crba(&model, &mut ws, &q).clone();
     assert!((mass - DMatrix::from_row_slice(2, 2, &[m11, m12, m12, m22])).abs().max() < 1e-14);
     let h = -m2 * l1 * lc2 * q[1].sin();
     let cqd = [h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]), -h * qd[0] * qd[0]];
@@ -97,16 +100,16 @@ fn two_link_arm_closed_forms() {
         (m1 * lc1 + m2 * l1) * G * q[0].cos() + m2 * lc2 * G * (q[0] + q[1]).cos(),
         m2 * lc2 * G * (q[0] + q[1]).cos(),
     ];
-    let tau = rnea(&mut ws, &q, &qd, &qdd).clone();
+    let tau = rnea(&model, &mut ws, &q, &qd, &qdd).clone();
     for k in 0..2 {
         let expect = [m11, m12][k] * qdd[0] + [m12, m22][k] * qdd[1] + cqd[k] + g[k];
         assert!((tau[k] - expect).abs() < 1e-13, "τ{k}: {} vs {expect}", tau[k]);
     }
     // Christoffel form for the two-link arm: C = [[h q̇2, h (q̇1 + q̇2)], [−h q̇1, 0]]
-    let mut cws = CoriolisWorkspace::new(&c);
-    let cm = coriolis_matrix(&mut cws, &q, &qd).clone();
+    let mut cws = Workspace::new(&model);
+    let cm = coriolis_matrix(&model, &mut cws, &q, &qd).clone();
     let expect = DMatrix::from_row_slice(2, 2, &[h * qd[1], h * (qd[0] + qd[1]), -h * qd[0], 0.0]);
-    assert!((cm - expect).abs().max() < 1e-14, "{}", coriolis_matrix(&mut cws, &q, &qd));
+    assert!((cm - expect).abs().max() < 1e-14, "{}", coriolis_matrix(&model, &mut cws, &q, &qd));
 }
 
 #[test]
@@ -123,9 +126,10 @@ fn prismatic_joint_under_gravity() {
         )],
         [0.0, 0.0, -G],
     );
-    let mut ws = Workspace::new(&c);
-    assert!((rnea(&mut ws, &[0.5], &[0.3], &[1.5])[0] - 4.0 * (1.5 + G)).abs() < 1e-13);
-    assert_eq!(crba(&mut ws, &[0.5])[(0, 0)], 4.0);
+    let model = ChainModel::compile(&c);
+    let mut ws = Workspace::new(&model);
+    assert!((rnea(&model, &mut ws, &[0.5], &[0.3], &[1.5])[0] - 4.0 * (1.5 + G)).abs() < 1e-13);
+    assert_eq!(crba(&model, &mut ws, &[0.5])[(0, 0)], 4.0);
 }
 
 // ---- the independent route: forward kinematics on plain arrays, any dual-number type ----
@@ -235,27 +239,28 @@ fn cross_check<const N: usize>(c: &Chain, q: [f64; N], qd: [f64; N], qdd: [f64; 
     let m_l = to_d(mass_matrix(&e, &qs));
     let c_l = to_d(christoffel(&e, &qs, &qds));
     let g_l = DVector::from_iterator(N, e.gravity(&qs).iter().copied());
-    let mut ws = Workspace::new(c);
-    let m = crba(&mut ws, &q).clone();
+    let model = ChainModel::compile(c);
+    let mut ws = Workspace::new(&model);
+    let m = crba(&model, &mut ws, &q).clone();
     assert!(max_rel(&m, &m_l) < TOL, "CRBA vs ∂²T/∂q̇²:\n{m}{m_l}");
     assert!((m.clone() - m.transpose()).abs().max() == 0.0);
     assert!(m.clone().cholesky().is_some(), "M not positive definite: {m}");
     // τ = M q̈ + C q̇ + g, with every term from the energies
     let tau_l = &m_l * DVector::from_column_slice(&qdd) + &c_l * DVector::from_column_slice(&qd) + &g_l;
-    let tau = rnea(&mut ws, &q, &qd, &qdd).clone();
+    let tau = rnea(&model, &mut ws, &q, &qd, &qdd).clone();
     let scale = tau_l.abs().max().max(1.0);
     assert!((&tau - &tau_l).abs().max() < TOL * scale, "RNEA vs Lagrange: {tau} {tau_l}");
-    assert!((gravity(&mut ws, &q).clone() - &g_l).abs().max() < TOL * scale);
+    assert!((gravity(&model, &mut ws, &q).clone() - &g_l).abs().max() < TOL * scale);
     // the Coriolis matrix itself, and Ṁ = C + Cᵀ
-    let mut cws = CoriolisWorkspace::new(c);
-    let cm = coriolis_matrix(&mut cws, &q, &qd).clone();
+    let mut cws = Workspace::new(&model);
+    let cm = coriolis_matrix(&model, &mut cws, &q, &qd).clone();
     assert!(max_rel(&cm, &c_l) < TOL, "C vs Christoffel:\n{cm}{c_l}");
     let mdot = to_d(mass_matrix_rate(&e, &qs, &qds));
     assert!(max_rel(&(&cm + cm.transpose()), &mdot) < TOL);
-    let b = bias(&mut ws, &q, &qd).clone();
+    let b = bias(&model, &mut ws, &q, &qd).clone();
     assert!((&b - (&cm * DVector::from_column_slice(&qd) + &g_l)).abs().max() < TOL * scale);
     // energies
-    let t = kinetic_energy(&mut ws, &q, &qd);
+    let t = kinetic_energy(&model, &mut ws, &q, &qd);
     let t_l = e.kinetic_energy(&qs, &qds);
     assert!((t - t_l).abs() < TOL * t_l.max(1.0));
     assert!((t - 0.5 * qds.dot(&(SMatrix::<f64, N, N>::from_fn(|i, j| m[(i, j)]) * qds))).abs() < TOL * t.max(1.0));
@@ -264,7 +269,7 @@ fn cross_check<const N: usize>(c: &Chain, q: [f64; N], qd: [f64; N], qdd: [f64; 
     // the error seen is ≤ 5e-14, far inside)
     let eig = m.clone().symmetric_eigenvalues();
     let (kappa, lambda_min) = (eig.max() / eig.min(), eig.min());
-    let qdd_back = forward(&mut ws, &q, &qd, tau.as_slice()).unwrap().clone();
+    let qdd_back = forward(&model, &mut ws, &q, &qd, tau.as_slice()).unwrap().clone();
     let err = (qdd_back - DVector::from_column_slice(&qdd)).abs().max();
     let bound = 10.0 * f64::EPSILON * (kappa * qdds.abs().max() + tau.abs().max() / lambda_min);
     assert!(err <= bound, "{err} > {bound} at κ(M) = {kappa}");

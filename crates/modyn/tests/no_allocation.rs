@@ -6,6 +6,7 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
+use modyn::model::ChainModel;
 use modyn::model::file::builtin;
 use modyn::sim::integrator::{Dopri5, Integrator, NoEvent};
 use modyn::sim::inverse::inverse;
@@ -60,7 +61,7 @@ fn inverse_dynamics_allocations_do_not_grow_with_the_samples() {
     let t = task::parse(&SourceFile::from_text(path, text), &chain).unwrap();
     let count = |dt: f64| {
         let before = allocations();
-        let run = inverse(&chain, &t, dt).unwrap();
+        let run = inverse(&ChainModel::compile(&chain), &t, dt).unwrap();
         let n = allocations() - before;
         (n, run.t_s.len())
     };

@@ -34,8 +34,9 @@
 use std::path::Path;
 
 use modyn::dynamics::chain::{
-    CoriolisWorkspace, Workspace, bias, coriolis_matrix, crba, forward, gravity, kinetic_energy, potential_energy, rnea,
+    Workspace, bias, coriolis_matrix, crba, forward, gravity, kinetic_energy, potential_energy, rnea,
 };
+use modyn::model::ChainModel;
 use modyn::model::{Chain, JointKind, Model};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use num_dual::Dual64;
@@ -159,9 +160,10 @@ fn rel_scalar(got: f64, want: f64) -> f64 {
 
 /// Ṁ = dM/dt along q̇ = v, exactly (to rounding): modyn's CRBA on dual numbers q + ε v.
 fn mass_matrix_rate(chain: &Chain, q: &[f64], v: &[f64]) -> DMatrix<f64> {
-    let mut ws = Workspace::<Dual64>::new(chain);
+    let model = ChainModel::<Dual64>::compile(chain);
+    let mut ws = Workspace::new(&model);
     let q: Vec<Dual64> = q.iter().zip(v).map(|(&q, &v)| Dual64::new(q, v)).collect();
-    crba(&mut ws, &q).map(|m| m.eps)
+    crba(&model, &mut ws, &q).map(|m| m.eps)
 }
 
 /// The TOML model is the robot Pinocchio parsed from the URDF.
@@ -215,16 +217,17 @@ fn modyn_matches_pinocchio_on_the_benchmark_chains() {
 
     let mut worst = Worst::default();
     let mut failures = Vec::new();
-    for model in &reference.models {
-        let chain = load_chain(&model.name);
-        check_same_robot(&chain, model);
-        assert_eq!(model.states.len(), model.results.len());
-        assert!(model.states.len() >= 5, "{}: expected at least 5 states", model.name);
+    for reference_model in &reference.models {
+        let chain = load_chain(&reference_model.name);
+        check_same_robot(&chain, reference_model);
+        assert_eq!(reference_model.states.len(), reference_model.results.len());
+        assert!(reference_model.states.len() >= 5, "{}: expected at least 5 states", reference_model.name);
 
-        let mut ws = Workspace::<f64>::new(&chain);
-        let mut cws = CoriolisWorkspace::new(&chain);
-        for (k, (s, r)) in model.states.iter().zip(&model.results).enumerate() {
-            let at = format!("{} state {k}", model.name);
+        let model = ChainModel::<f64>::compile(&chain);
+        let mut ws = Workspace::new(&model);
+        let mut cws = Workspace::new(&model);
+        for (k, (s, r)) in reference_model.states.iter().zip(&reference_model.results).enumerate() {
+            let at = format!("{} state {k}", reference_model.name);
             let mut check = |quantity: &'static str, error: f64| {
                 worst.record(quantity, error, &at);
                 if error.is_nan() || error > TOL {
@@ -233,22 +236,22 @@ fn modyn_matches_pinocchio_on_the_benchmark_chains() {
             };
             let v = vector(&s.v);
 
-            let tau = rnea(&mut ws, &s.q, &s.v, &s.a).clone();
+            let tau = rnea(&model, &mut ws, &s.q, &s.v, &s.a).clone();
             check("rnea τ(q,v,a)", rel_vec(&tau, &vector(&r.rnea)));
 
-            let mass = crba(&mut ws, &s.q).clone();
+            let mass = crba(&model, &mut ws, &s.q).clone();
             check("crba M(q)", rel(&mass, &matrix(&r.crba)));
 
-            let qdd = forward(&mut ws, &s.q, &s.v, &s.tau).expect("M positive definite").clone();
+            let qdd = forward(&model, &mut ws, &s.q, &s.v, &s.tau).expect("M positive definite").clone();
             check("forward q̈ vs aba", rel_vec(&qdd, &vector(&r.aba)));
 
-            let b = bias(&mut ws, &s.q, &s.v).clone();
+            let b = bias(&model, &mut ws, &s.q, &s.v).clone();
             check("bias vs nle", rel_vec(&b, &vector(&r.nle)));
 
-            let g = gravity(&mut ws, &s.q).clone();
+            let g = gravity(&model, &mut ws, &s.q).clone();
             check("gravity g(q)", rel_vec(&g, &vector(&r.gravity)));
 
-            let c = coriolis_matrix(&mut cws, &s.q, &s.v).clone();
+            let c = coriolis_matrix(&model, &mut cws, &s.q, &s.v).clone();
             let pin_c = matrix(&r.coriolis);
             check("C(q,v)·v", rel_vec(&(&c * &v), &(&pin_c * &v)));
             // nle − g cancels digits (g dominates nle), so this one sits nearer 1e-13
@@ -259,10 +262,10 @@ fn modyn_matches_pinocchio_on_the_benchmark_chains() {
             check("C + Cᵀ = Ṁ (modyn)", rel(&(&c + c.transpose()), &mdot));
             check("C + Cᵀ = Ṁ (Pinocchio C)", rel(&(&pin_c + pin_c.transpose()), &mdot));
 
-            check("kinetic energy", rel_scalar(kinetic_energy(&mut ws, &s.q, &s.v), r.kinetic_energy));
+            check("kinetic energy", rel_scalar(kinetic_energy(&model, &mut ws, &s.q, &s.v), r.kinetic_energy));
             // ½ vᵀ M v from the same M: both energies are the same quadratic form
             check("kinetic energy = ½ vᵀMv", rel_scalar(0.5 * v.dot(&(&mass * &v)), r.kinetic_energy));
-            check("potential energy", rel_scalar(potential_energy(&mut ws, &s.q), r.potential_energy));
+            check("potential energy", rel_scalar(potential_energy(&model, &s.q), r.potential_energy));
         }
     }
 
@@ -282,12 +285,13 @@ fn modyn_matches_pinocchio_on_the_benchmark_chains() {
 fn energies_differentiate_to_pinocchio_forces() {
     let reference = reference();
     let (mut worst_g, mut worst_t) = (0.0_f64, 0.0_f64);
-    for model in &reference.models {
-        let chain = load_chain(&model.name);
-        let mut ws = Workspace::<f64>::new(&chain);
+    for reference_model in &reference.models {
+        let chain = load_chain(&reference_model.name);
+        let model = ChainModel::<f64>::compile(&chain);
+        let mut ws = Workspace::new(&model);
         let n = chain.dof();
-        for (k, (s, r)) in model.states.iter().zip(&model.results).enumerate() {
-            let at = format!("{} state {k}", model.name);
+        for (k, (s, r)) in reference_model.states.iter().zip(&reference_model.results).enumerate() {
+            let at = format!("{} state {k}", reference_model.name);
             // central difference, h³ truncation and ε/h rounding: ~1e-9 relative at h = 1e-5
             let h = 1e-5;
             let mut grad = DVector::zeros(n);
@@ -296,7 +300,7 @@ fn energies_differentiate_to_pinocchio_forces() {
                 let mut qm = s.q.clone();
                 qp[i] += h;
                 qm[i] -= h;
-                grad[i] = (potential_energy(&mut ws, &qp) - potential_energy(&mut ws, &qm)) / (2.0 * h);
+                grad[i] = (potential_energy(&model, &qp) - potential_energy(&model, &qm)) / (2.0 * h);
             }
             let e = rel_vec(&grad, &vector(&r.gravity));
             worst_g = worst_g.max(e);
@@ -308,7 +312,8 @@ fn energies_differentiate_to_pinocchio_forces() {
                 qp[i] += h * s.v[i];
                 qm[i] -= h * s.v[i];
             }
-            let dt = (kinetic_energy(&mut ws, &qp, &s.v) - kinetic_energy(&mut ws, &qm, &s.v)) / (2.0 * h);
+            let dt =
+                (kinetic_energy(&model, &mut ws, &qp, &s.v) - kinetic_energy(&model, &mut ws, &qm, &s.v)) / (2.0 * h);
             let v = vector(&s.v);
             // ½ vᵀ Ṁ v = vᵀ C v (Ṁ − 2C skew) with Pinocchio's C
             let want = v.dot(&(matrix(&r.coriolis) * &v));

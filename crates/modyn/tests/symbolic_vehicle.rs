@@ -2,11 +2,11 @@
 //! the numeric Lagrange route at random states, and with the paper's wheel term exactly the
 //! appendix's simulate.m forms.
 
-use modyn::dynamics::symbolic::{Expr, Language, Rational, Var, VehicleEquations, derive_vehicle, emit};
 use modyn::dynamics::vehicle::eom;
 use modyn::model::file::builtin;
 use modyn::model::{Vehicle, WheelEnergy};
 use modyn::samples::SplitMix64;
+use modyn::symbolic::{Expr, Language, Rational, Var, VehicleEquations, derive_vehicle, emit};
 use nalgebra::{SVector, Vector2};
 
 /// The closed forms and the numeric route (dual numbers, a 4 × 4 solve) each take ~100 rounded

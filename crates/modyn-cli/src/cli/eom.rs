@@ -8,12 +8,13 @@ use nalgebra::{DMatrix, DVector, SVector, Vector2};
 
 use super::{TextOrJson, UserError};
 use modyn::dynamics::chain::{
-    self as dchain, CoriolisWorkspace, Workspace, coriolis_matrix, crba, kinetic_energy, potential_energy, rnea,
+    self as dchain, Workspace, coriolis_matrix, crba, kinetic_energy, potential_energy, rnea,
 };
-use modyn::dynamics::symbolic;
 use modyn::dynamics::vehicle::{COORDINATES, PHI_B, PSI, REDUCED_COORDINATES, THETA, X, Y, eom};
+use modyn::model::ChainModel;
 use modyn::model::{Chain, JointKind, Model, Vehicle};
 use modyn::report::table::{json_matrix, text_matrix};
+use modyn::symbolic;
 
 /// Names `--at` accepts for the vehicle, and where each goes: (name, index in q, or rate of η).
 const VEHICLE_NAMES: [&str; 7] = ["x_b", "y_b", "psi_b", "theta", "phi_b", "phi_b_dot", "theta_dot"];
@@ -152,14 +153,15 @@ fn chain(c: &Chain, at: &str, format: TextOrJson) -> anyhow::Result<()> {
         let k = allowed.iter().position(|a| *a == name).expect("checked by parse_assignments");
         [&mut q, &mut qd, &mut qdd][k % 3][k / 3] = value;
     }
-    let mut ws = Workspace::new(c);
-    let mass = crba(&mut ws, &q).clone();
-    let gravity = dchain::gravity(&mut ws, &q).clone();
-    let bias = dchain::bias(&mut ws, &q, &qd).clone();
-    let tau = rnea(&mut ws, &q, &qd, &qdd).clone();
-    let kinetic = kinetic_energy(&mut ws, &q, &qd);
-    let potential = potential_energy(&mut ws, &q);
-    let coriolis = coriolis_matrix(&mut CoriolisWorkspace::new(c), &q, &qd).clone();
+    let model = ChainModel::compile(c);
+    let mut ws = Workspace::new(&model);
+    let mass = crba(&model, &mut ws, &q).clone();
+    let gravity = dchain::gravity(&model, &mut ws, &q).clone();
+    let bias = dchain::bias(&model, &mut ws, &q, &qd).clone();
+    let tau = rnea(&model, &mut ws, &q, &qd, &qdd).clone();
+    let kinetic = kinetic_energy(&model, &mut ws, &q, &qd);
+    let potential = potential_energy(&model, &q);
+    let coriolis = coriolis_matrix(&model, &mut ws, &q, &qd).clone();
     let kinetic_potential = [kinetic, potential];
     ensure_finite(
         at,

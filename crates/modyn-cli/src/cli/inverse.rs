@@ -6,6 +6,7 @@ use std::path::Path;
 use clap::ValueEnum;
 
 use super::UserError;
+use modyn::model::ChainModel;
 use modyn::model::Model;
 use modyn::report::inverse::{plot_paths, run_csv, run_json, summary_text, write_plots};
 use modyn::report::plot::png_path;
@@ -45,7 +46,7 @@ pub fn run(
         }
     };
     let task = modyn::sim::task::load(task_path, &chain)?;
-    let run = inverse(&chain, &task, sample_dt_s.unwrap_or(DEFAULT_SAMPLE_DT_S))?;
+    let run = inverse(&ChainModel::compile(&chain), &task, sample_dt_s.unwrap_or(DEFAULT_SAMPLE_DT_S))?;
     let Some(dir) = out else {
         let text = match format {
             Format::Csv => run_csv(&run),

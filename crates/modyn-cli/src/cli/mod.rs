@@ -221,7 +221,7 @@ pub fn exit_code_for(err: &anyhow::Error) -> ExitCode {
             || e.is::<modyn::dynamics::vehicle::Singular>()
             || e.is::<modyn::io::OutputError>()
             || e.is::<modyn::sim::inverse::InverseError>()
-            || e.is::<modyn::dynamics::symbolic::SymbolicError>()
+            || e.is::<modyn::symbolic::SymbolicError>()
             // the report's other failures are the built-in models' (bugs); its output is the user's
             || e.downcast_ref::<modyn::report::vehicle::ReportError>()
                 .is_some_and(|r| matches!(r, modyn::report::vehicle::ReportError::Output(_)))

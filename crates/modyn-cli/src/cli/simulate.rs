@@ -98,7 +98,7 @@ fn chain(
 ) -> anyhow::Result<()> {
     use modyn::report::chain::{run_csv, run_json, write_plots};
     let scenario = modyn::sim::chain::load(scenario_path, c)?;
-    let run = modyn::sim::chain::simulate(c, &scenario, sample_dt_s)?;
+    let run = modyn::sim::chain::simulate(&modyn::model::ChainModel::compile(c), &scenario, sample_dt_s)?;
     let text = match format {
         CsvOrJson::Csv => run_csv(c, &run),
         CsvOrJson::Json => serde_json::to_string_pretty(&run_json(c, &run))? + "\n",

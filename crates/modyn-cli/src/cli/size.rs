@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use super::{TextOrJson, UserError};
+use modyn::model::ChainModel;
 use modyn::model::{Model, Vehicle};
 use modyn::report::sizing::{chain_json, chain_text, choice_text, selection_json, size_chain};
 use modyn::report::traction::{TractionInputs, wheel_motor_selection};
@@ -43,7 +44,7 @@ pub fn run(o: &Options) -> anyhow::Result<()> {
     let run = match o.task {
         Some(path) => {
             let task = modyn::sim::task::load(path, &chain)?;
-            Some(inverse(&chain, &task, DEFAULT_SAMPLE_DT_S)?)
+            Some(inverse(&ChainModel::compile(&chain), &task, DEFAULT_SAMPLE_DT_S)?)
         }
         None => None,
     };

@@ -3,6 +3,4 @@
 pub mod chain;
 pub mod constraint;
 pub mod lagrange;
-pub mod symbolic;
-pub mod tape;
 pub mod vehicle;

@@ -208,10 +208,10 @@ pub struct ReducedDynamics {
     pub yaw_rate_rad_s: f64,
 }
 
-/// (sin θ, cos θ) as dual numbers carrying d/dθ: (s + c ε, c − s ε), by [`crate::trig::sin_cos`].
+/// (sin θ, cos θ) as dual numbers carrying d/dθ: (s + c ε, c − s ε), by [`crate::math::trig::sin_cos`].
 #[inline(always)]
 pub(crate) fn sin_cos_dual(theta: f64) -> (Dual64, Dual64) {
-    let (s, c) = crate::trig::sin_cos(theta);
+    let (s, c) = crate::math::trig::sin_cos(theta);
     (Dual64::new(s, c), Dual64::new(c, -s))
 }
 
@@ -390,7 +390,7 @@ impl BodySpeeds {
     pub fn accelerations(&self, theta_rad: f64, eta_dot: &Vector2<f64>, force: &Vector2<f64>) -> ([f64; 2], f64) {
         let (l1, l2, r, lambda) = (self.l1, self.l2, self.r, self.l1_l2_over_r);
         let k = &self.closed;
-        let (s, c) = crate::trig::sin_cos(theta_rad);
+        let (s, c) = crate::math::trig::sin_cos(theta_rad);
         let (u, w) = (eta_dot[0], eta_dot[1]);
         let c2 = c * c;
         let d = l2 + l1 * c;

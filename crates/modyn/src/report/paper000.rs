@@ -9,7 +9,7 @@ use std::path::Path;
 use super::inverse::{plot_paths, write_plots};
 use super::vehicle::ReportError;
 use crate::dynamics::chain::{Workspace, rnea};
-use crate::model::{Chain, ChainState, JointKind};
+use crate::model::{Chain, ChainModel, ChainState, JointKind};
 use crate::sim::inverse::inverse;
 use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
 use crate::sim::task::builtin::TASKS;
@@ -61,8 +61,9 @@ pub(crate) fn eq23(c: &Chain, p: &ChainState) -> [f64; 5] {
 pub fn compare(chain: &Chain, point: &ChainState) -> Vec<Row> {
     assert_eq!(chain.dof(), 5, "the TRTTR comparison needs the five-module chain");
     assert_eq!(point.q.len(), 5, "a state of the five-module chain");
-    let mut ws = Workspace::new(chain);
-    let tau = rnea(&mut ws, &point.q, &point.qd, &point.qdd).clone();
+    let model = ChainModel::compile(chain);
+    let mut ws = Workspace::new(&model);
+    let tau = rnea(&model, &mut ws, &point.q, &point.qd, &point.qdd).clone();
     let paper = eq23(chain, point);
     chain
         .modules
@@ -86,7 +87,8 @@ fn tasks_section(dir: &Path, chain: &Chain) -> Result<String, ReportError> {
     let mut figures = String::new();
     for (path, _, text) in TASKS.iter().filter(|(_, model, _)| *model == "trttr-demining.toml") {
         let task = crate::sim::task::parse(&SourceFile::from_text(*path, *text), chain)?;
-        let run = inverse(chain, &task, DEFAULT_SAMPLE_DT_S).map_err(|e| ReportError::Task(e.to_string()))?;
+        let run = inverse(&ChainModel::compile(chain), &task, DEFAULT_SAMPLE_DT_S)
+            .map_err(|e| ReportError::Task(e.to_string()))?;
         let plots = plot_paths(dir, &task.name);
         write_plots(&plots, &task, &run)?;
         for m in &run.modules {
@@ -182,10 +184,10 @@ mod tests {
         // the exact Q1 is the rate of the arm's momentum along y0
         let mut along_y = c.clone();
         along_y.gravity_m_s2 = -nalgebra::Vector3::y();
-        let mut ws = Workspace::new(&along_y);
-        let mut first_moment = |t: f64| {
+        let model = ChainModel::compile(&along_y);
+        let first_moment = |t: f64| {
             let q: Vec<f64> = (0..5).map(|i| point.q[i] + point.qd[i] * t + 0.5 * point.qdd[i] * t * t).collect();
-            crate::dynamics::chain::potential_energy(&mut ws, &q)
+            crate::dynamics::chain::potential_energy(&model, &q)
         };
         let h = 1e-3;
         let momentum_rate = (first_moment(h) - 2.0 * first_moment(0.0) + first_moment(-h)) / (h * h);

@@ -4,17 +4,15 @@
 //!
 //! The paper's formulas are data here, transcribed once in its own symbols ([`paper`]); every
 //! finding is computed: Lagrange's equation (the paper's eq 1) applied to the paper's eq 17 by
-//! the symbolic layer, compared with eq 23 key by key ([`crate::dynamics::symbolic::compare`]),
+//! the symbolic layer, compared with eq 23 key by key ([`crate::symbolic::compare`]),
 //! eq 19 against eq 17, the dimension of every printed term, and the kinetic energy of
 //! `models/trttr-demining.toml` against eq 17.
 
 use std::fmt::Write;
 
-use crate::dynamics::symbolic::compare::{
-    TermComparison, Unit, Verdict, compare, markdown_coefficient, markdown_key, unit_note,
-};
-use crate::dynamics::symbolic::{Expr, Param, ParamKind, Rational, SymbolicError, Symbols, Var, derive_chain};
 use crate::model::{Chain, JointKind};
+use crate::symbolic::compare::{TermComparison, Unit, Verdict, compare, markdown_coefficient, markdown_key, unit_note};
+use crate::symbolic::{Expr, Param, ParamKind, Rational, SymbolicError, Symbols, Var, derive_chain};
 
 /// The paper's symbols and formulas.
 pub struct Paper {
@@ -244,9 +242,9 @@ pub fn comparison_markdown(chain: &Chain) -> Result<String, SymbolicError> {
             }
         }
     }
-    let model_t = eq.kinetic_energy.compose(|v| {
-        (v.kind == crate::dynamics::symbolic::VarKind::Param).then(|| Expr::var(Var::param(map[v.index as usize])))
-    });
+    let model_t = eq
+        .kinetic_energy
+        .compose(|v| (v.kind == crate::symbolic::VarKind::Param).then(|| Expr::var(Var::param(map[v.index as usize]))));
     let _ = writeln!(
         out,
         "\n**The kinetic energy of `models/{}.toml` (modyn, from the model file) against eq 17.** The model's \
@@ -274,7 +272,7 @@ mod tests {
         let diff = compare(&p.eq17, &p.eq19);
         let differing: Vec<_> = diff.iter().filter(|t| t.verdict != Verdict::Agrees).collect();
         assert_eq!(differing.len(), 1);
-        let qd2 = crate::dynamics::symbolic::Monomial::var(Var::qd(Q2));
+        let qd2 = crate::symbolic::Monomial::var(Var::qd(Q2));
         assert_eq!(differing[0].key, qd2.mul(&qd2));
     }
 }

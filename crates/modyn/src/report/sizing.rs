@@ -9,7 +9,7 @@ use serde_json::{Value, json};
 use super::plot::{Figure, Panel, Series, write_svg_and_png};
 use super::vehicle::ReportError;
 use crate::model::drive::Drive;
-use crate::model::{Chain, ChainState};
+use crate::model::{Chain, ChainModel, ChainState};
 use crate::sim::inverse::{InverseRun, inverse};
 use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
 use crate::sim::task::builtin::TASKS;
@@ -266,7 +266,8 @@ pub fn section(dir: &Path, chain: &Chain, catalogue: &Catalogue) -> Result<Strin
         .find(|(_, model, _)| *model == "trttr-demining.toml")
         .ok_or_else(|| ReportError::Task("no shipped task for trttr-demining".into()))?;
     let task = crate::sim::task::parse(&SourceFile::from_text(*path, *text), chain)?;
-    let run = inverse(chain, &task, DEFAULT_SAMPLE_DT_S).map_err(|e| ReportError::Task(e.to_string()))?;
+    let run = inverse(&ChainModel::compile(chain), &task, DEFAULT_SAMPLE_DT_S)
+        .map_err(|e| ReportError::Task(e.to_string()))?;
     let limits = Limits::default();
     let sizing = size_chain(chain, Some(&run), catalogue, &limits).map_err(sizing_err)?;
     let Some((p, sel)) = &sizing.at_point else {

@@ -35,8 +35,8 @@ use super::integrator::{
 use super::sampling::{SamplingError, sample_capacity};
 use super::scenario::SolverFile;
 use crate::dynamics::chain::{Workspace, forward, kinetic_energy, potential_energy};
-use crate::model::Chain;
 use crate::model::file::{Expect, checked};
+use crate::model::{Chain, ChainModel};
 use crate::source::{InputError, LoadError, SourceFile};
 
 /// The longest chain [`simulate`] takes.
@@ -240,6 +240,7 @@ pub enum ChainSimError {
 
 /// The ODE y = [q, q̇, W] (length S = 2n + 1).
 struct ChainOde<'a> {
+    model: &'a ChainModel,
     ws: Workspace<f64>,
     scenario: &'a ChainScenario,
     n: usize,
@@ -262,7 +263,7 @@ impl<const S: usize> OdeSystem<S> for ChainOde<'_> {
             power += self.tau[i] * y[n + i];
             dy[i] = y[n + i];
         }
-        match forward(&mut self.ws, &self.q, &self.qd, &self.tau) {
+        match forward(self.model, &mut self.ws, &self.q, &self.qd, &self.tau) {
             Ok(qdd) => {
                 for i in 0..n {
                     dy[n + i] = qdd[i];
@@ -278,12 +279,16 @@ impl<const S: usize> OdeSystem<S> for ChainOde<'_> {
     }
 }
 
-/// Simulates `scenario` on `chain`, sampling every `sample_dt_s` (the scenario's if `None`).
-pub fn simulate(chain: &Chain, scenario: &ChainScenario, sample_dt_s: Option<f64>) -> Result<ChainRun, ChainSimError> {
+/// Simulates `scenario` on `model`, sampling every `sample_dt_s` (the scenario's if `None`).
+pub fn simulate(
+    model: &ChainModel,
+    scenario: &ChainScenario,
+    sample_dt_s: Option<f64>,
+) -> Result<ChainRun, ChainSimError> {
     macro_rules! dispatch {
         ($($n:literal => $s:literal),*) => {
-            match chain.dof() {
-                $($n => run::<$s>(chain, scenario, sample_dt_s),)*
+            match model.dof() {
+                $($n => run::<$s>(model, scenario, sample_dt_s),)*
                 n => panic!("simulate takes 1 to {MAX_MODULES} modules, got {n} (checked when the scenario is read)"),
             }
         };
@@ -292,11 +297,11 @@ pub fn simulate(chain: &Chain, scenario: &ChainScenario, sample_dt_s: Option<f64
 }
 
 fn run<const S: usize>(
-    chain: &Chain,
+    model: &ChainModel,
     scenario: &ChainScenario,
     sample_dt_s: Option<f64>,
 ) -> Result<ChainRun, ChainSimError> {
-    let n = chain.dof();
+    let n = model.dof();
     let dt = sample_dt_s.unwrap_or(scenario.sample_dt_s);
     let mut y0 = SVector::<f64, S>::zeros();
     for i in 0..n {
@@ -304,7 +309,8 @@ fn run<const S: usize>(
         y0[n + i] = scenario.velocity[i];
     }
     let mut ode = ChainOde {
-        ws: Workspace::new(chain),
+        model,
+        ws: Workspace::new(model),
         scenario,
         n,
         q: vec![0.0; n],
@@ -312,7 +318,7 @@ fn run<const S: usize>(
         tau: vec![0.0; n],
         failed_at: None,
     };
-    let mut energy_ws = Workspace::new(chain);
+    let mut energy_ws = Workspace::new(model);
     let capacity = sample_capacity(scenario.t_end_s, dt)?;
     let mut out = ChainRun {
         t_s: Vec::with_capacity(capacity),
@@ -329,8 +335,8 @@ fn run<const S: usize>(
     // samples go into buffers sized up front: nothing allocates while integrating
     let mut record = |out: &mut ChainRun, t: f64, y: &SVector<f64, S>| {
         let (q, qd) = (&y.as_slice()[..n], &y.as_slice()[n..2 * n]);
-        out.kinetic_energy_j.push(kinetic_energy(&mut energy_ws, q, qd));
-        out.potential_energy_j.push(potential_energy(&mut energy_ws, q));
+        out.kinetic_energy_j.push(kinetic_energy(model, &mut energy_ws, q, qd));
+        out.potential_energy_j.push(potential_energy(model, q));
         out.input_work_j.push(y[2 * n]);
         out.t_s.push(t);
         out.position.extend_from_slice(q);

@@ -35,9 +35,9 @@
 //!
 //! Allocation: the outputs are sized once; the loop over samples and pieces allocates nothing.
 
+use crate::dynamics::chain::tape::{InverseTape, LANES};
 use crate::dynamics::chain::{Workspace, kinetic_energy, potential_energy, rnea};
-use crate::dynamics::tape::{InverseTape, LANES};
-use crate::model::{Chain, JointKind};
+use crate::model::{Chain, ChainModel, JointKind};
 
 use super::sampling::{SamplingError, sample_capacity};
 use super::task::{Task, TaskProfile};
@@ -161,6 +161,7 @@ pub enum InverseError {
 /// The state, the forces and the power at one time, for one chain; allocates nothing per call.
 struct Evaluator<'a> {
     task: &'a Task,
+    model: &'a ChainModel,
     ws: Workspace,
     q: Vec<f64>,
     qd: Vec<f64>,
@@ -171,7 +172,7 @@ impl Evaluator<'_> {
     /// Evaluates at `t` with the closed forms that hold at `probe`; τ is in `self.ws.tau`.
     fn at(&mut self, t: f64, probe: f64) {
         self.task.state_on_piece(t, probe, &mut self.q, &mut self.qd, &mut self.qdd);
-        rnea(&mut self.ws, &self.q, &self.qd, &self.qdd);
+        rnea(self.model, &mut self.ws, &self.q, &self.qd, &self.qdd);
     }
 
     fn power(&self, i: usize) -> f64 {
@@ -436,9 +437,10 @@ impl TaskForces {
     }
 }
 
-/// Inverse dynamics of `chain` along `task`, sampled every `sample_dt_s` (see the module
+/// Inverse dynamics of `model` along `task`, sampled every `sample_dt_s` (see the module
 /// documentation for what is computed and how accurately).
-pub fn inverse(chain: &Chain, task: &Task, sample_dt_s: f64) -> Result<InverseRun, InverseError> {
+pub fn inverse(model: &ChainModel, task: &Task, sample_dt_s: f64) -> Result<InverseRun, InverseError> {
+    let chain = model.chain();
     check_task_fits(chain, task)?;
     let times = sample_times(task.duration_s, sample_dt_s)?;
     let breakpoints = task.breakpoints();
@@ -460,7 +462,8 @@ pub fn inverse(chain: &Chain, task: &Task, sample_dt_s: f64) -> Result<InverseRu
     let mut totals = vec![Totals::default(); n];
     let mut nodes = vec![NodeValues::default(); n];
     let mut roots: Vec<f64> = Vec::with_capacity(8);
-    let mut ev = Evaluator { task, ws: Workspace::new(chain), q: vec![0.0; n], qd: vec![0.0; n], qdd: vec![0.0; n] };
+    let mut ev =
+        Evaluator { task, model, ws: Workspace::new(model), q: vec![0.0; n], qd: vec![0.0; n], qdd: vec![0.0; n] };
     let h_max = task.duration_s / MIN_PIECES as f64;
     let mut pieces = 0usize;
     let mut next_bp = 0usize; // first breakpoint not yet passed
@@ -482,8 +485,8 @@ pub fn inverse(chain: &Chain, task: &Task, sample_dt_s: f64) -> Result<InverseRu
             m.power.push(p);
             totals[i].sample(tau, qd, p, t);
         }
-        let kinetic = kinetic_energy(&mut ev.ws, &ev.q, &ev.qd);
-        let potential = potential_energy(&mut ev.ws, &ev.q);
+        let kinetic = kinetic_energy(model, &mut ev.ws, &ev.q, &ev.qd);
+        let potential = potential_energy(model, &ev.q);
         let work: f64 = totals.iter().map(|s| s.net_work).sum();
         if k == 0 {
             (kinetic_start, potential_start, energy_start) = (kinetic, potential, kinetic + potential);

@@ -44,7 +44,7 @@ impl OdeSystem<STATE_LEN> for VehicleOde {
         let force = Vector2::from(self.inputs.generalized_force(t, y[2], y[3]));
         let (eta_ddot, yaw_rate) = self.kernel.accelerations(y[1], &eta_dot, &force);
         let v = self.radius_m * y[2];
-        let (s, c) = crate::trig::sin_cos(y[6]);
+        let (s, c) = crate::math::trig::sin_cos(y[6]);
         SVector::from([y[2], y[3], eta_ddot[0], eta_ddot[1], v * c, v * s, yaw_rate, force.dot(&eta_dot)])
     }
 }

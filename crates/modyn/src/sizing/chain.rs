@@ -20,7 +20,7 @@ use super::selection::{Limits, Requirements, Selection, SelectionError, select, 
 use super::transmission::Transmission;
 use crate::dynamics::chain::{Workspace, crba, rnea};
 use crate::model::drive::Drive;
-use crate::model::{Chain, ChainState};
+use crate::model::{Chain, ChainModel, ChainState};
 use crate::sim::inverse::InverseRun;
 
 /// Load factor f_w on a screw's mean load: 1.2, the top of "smooth operation" and the bottom of
@@ -144,8 +144,9 @@ pub struct ScrewAtState {
 pub fn screw_at_state(chain: &Chain, i: usize, state: &ChainState) -> Result<ScrewAtState, SizingError> {
     let module = &chain.modules[i];
     let (screw, mu) = screw_of(chain, i)?.ok_or_else(|| SizingError::NoDrive(module.name.clone()))?;
-    let mut ws = Workspace::new(chain);
-    let tau = rnea(&mut ws, &state.q, &state.qd, &state.qdd)[i];
+    let model = ChainModel::compile(chain);
+    let mut ws = Workspace::new(&model);
+    let tau = rnea(&model, &mut ws, &state.q, &state.qd, &state.qdd)[i];
     let friction = guide_friction_n(chain, i, mu);
     let axial = tau + friction * motion_sign(state.qd[i], tau);
     let omega = screw.screw_speed_rad_s(state.qd[i]).abs();
@@ -269,14 +270,15 @@ pub fn drives_along<'c>(
 
 /// max over the run's samples of M_ii(q) [kg·m² | kg].
 fn largest_diagonal_mass(chain: &Chain, run: &InverseRun, i: usize) -> f64 {
-    let mut ws = Workspace::new(chain);
+    let model = ChainModel::compile(chain);
+    let mut ws = Workspace::new(&model);
     let mut q = vec![0.0; chain.dof()];
     (0..run.t_s.len())
         .map(|s| {
             for (j, m) in run.modules.iter().enumerate() {
                 q[j] = m.position[s];
             }
-            crba(&mut ws, &q)[(i, i)]
+            crba(&model, &mut ws, &q)[(i, i)]
         })
         .fold(0.0, f64::max)
 }

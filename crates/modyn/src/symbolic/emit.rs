@@ -28,9 +28,9 @@ use num_traits::Zero;
 use super::derive::{ChainSymbols, SymbolicError, Symbols, chain_symbols};
 use super::expr::{Expr, Var, VarKind};
 use super::trace::{Node, Program, Sym, record};
-use crate::dynamics::chain::{CoriolisWorkspace, ModuleConstants, Workspace, coriolis_matrix, crba, gravity};
-use crate::model::{Chain, JointKind};
-use crate::spatial::Number;
+use crate::dynamics::chain::{Workspace, coriolis_matrix, crba, gravity};
+use crate::math::spatial::Number;
+use crate::model::{Chain, ChainModel, JointKind, ModuleConstants};
 
 /// Target language.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -97,14 +97,14 @@ pub fn chain_code(chain: &Chain, numeric: bool) -> Result<EomCode, SymbolicError
     let ((mass, coriolis, gravity_vector), program) = record(|| {
         let sym = |e: &Expr| sym_of(e, numeric.then_some(values.as_slice()));
         let constants: Vec<ModuleConstants<Sym>> = modules.iter().map(|m| m.map(sym)).collect();
-        let mut ws = Workspace::from_constants(&constants, Vector3::from_fn(|k, _| sym(&g[k])));
+        let model = ChainModel::from_constants(chain, &constants, Vector3::from_fn(|k, _| sym(&g[k])));
+        let mut ws = Workspace::new(&model);
         let q: Vec<Sym> = (0..n).map(|i| Sym::input(Var::q(i))).collect();
         let qd: Vec<Sym> = (0..n).map(|i| Sym::input(Var::qd(i))).collect();
         let rows = |m: &nalgebra::DMatrix<Sym>| (0..n).map(|i| (0..n).map(|j| m[(i, j)]).collect()).collect();
-        let mass: Vec<Vec<Sym>> = rows(crba(&mut ws, &q));
-        let gravity_vector: Vec<Vec<Sym>> = gravity(&mut ws, &q).iter().map(|&x| vec![x]).collect();
-        let mut cw = CoriolisWorkspace::around(ws);
-        let coriolis: Vec<Vec<Sym>> = rows(coriolis_matrix(&mut cw, &q, &qd));
+        let mass: Vec<Vec<Sym>> = rows(crba(&model, &mut ws, &q));
+        let gravity_vector: Vec<Vec<Sym>> = gravity(&model, &mut ws, &q).iter().map(|&x| vec![x]).collect();
+        let coriolis: Vec<Vec<Sym>> = rows(coriolis_matrix(&model, &mut ws, &q, &qd));
         (mass, coriolis, gravity_vector)
     });
     Ok(EomCode {

@@ -179,7 +179,7 @@ pub fn markdown_key(key: &Monomial, symbols: &Symbols) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dynamics::symbolic::{Param, Rational};
+    use crate::symbolic::{Param, Rational};
 
     fn symbols() -> Symbols {
         let param = |name: &str, kind| Param { name: name.into(), latex: name.into(), kind, value: 1.0 };

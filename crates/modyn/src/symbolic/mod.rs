@@ -15,7 +15,7 @@
 //! nothing and keep the derivation fast; an overflow is detected and reported, never wrapped.
 //!
 //! ```
-//! use modyn::dynamics::symbolic::{derive_chain, format_poly, Notation};
+//! use modyn::symbolic::{derive_chain, format_poly, Notation};
 //! let chain = modyn::model::file::builtin::chain("pendulum.toml").unwrap();
 //! let eq = derive_chain(&chain).unwrap();
 //! // M = I_zz + m l² (the bob at lc_q_y = −0.5 m below the joint)

@@ -12,9 +12,9 @@ use nalgebra::{ClosedAddAssign, ClosedMulAssign, ClosedSubAssign, Matrix3, RealF
 use num_traits::{One, Zero};
 
 /// The scalar of the spatial algebra and the chain algorithms: a commutative ring with
-/// constants from f64 and the sine and cosine. f64 is one, with [`crate::trig::sin_cos`] (the
+/// constants from f64 and the sine and cosine. f64 is one, with [`crate::math::trig::sin_cos`] (the
 /// joint transforms' sine and cosine inline, below one ulp like libm's); so are num-dual's dual numbers
-/// (exact derivatives), and [`Sym`](crate::dynamics::symbolic::trace::Sym), which records the
+/// (exact derivatives), and [`Sym`](crate::symbolic::trace::Sym), which records the
 /// arithmetic done with it as a straight-line program for code generation. Nothing here
 /// divides, takes a root or compares, so a traced run is the algorithm itself.
 pub trait Number:
@@ -40,7 +40,7 @@ impl Number for f64 {
     }
     #[inline(always)]
     fn sin_and_cos(self) -> (f64, f64) {
-        crate::trig::sin_cos(self)
+        crate::math::trig::sin_cos(self)
     }
 }
 

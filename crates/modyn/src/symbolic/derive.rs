@@ -18,8 +18,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::expr::{Expr, Var, VarKind};
 use super::rational::Rational;
-use crate::dynamics::chain::ModuleConstants;
-use crate::model::{Chain, JointKind};
+use crate::model::{Chain, JointKind, ModuleConstants};
 
 /// A constant of the model is taken as exactly 0 or ±1 within this distance: the loader builds
 /// rotations from degrees, and cos 90° in f64 is 6.1e-17, not 0. The change is far below every

@@ -1,4 +1,4 @@
-//! Inverse dynamics compiled for one chain: RNEA traced once ([`crate::dynamics::symbolic::trace`])
+//! Inverse dynamics compiled for one chain: RNEA traced once ([`crate::symbolic::trace`])
 //! with the model's numbers folded in, then run as a register tape over blocks of samples.
 //!
 //! Folding the constants removes most of the generic algorithm's work. A joint axis along z
@@ -19,10 +19,10 @@
 //! Hand-written: the tape is the traced program itself, and no crate evaluates such a graph
 //! across samples.
 
-use crate::dynamics::chain::{Workspace, rnea};
-use crate::dynamics::symbolic::trace::{Node, Sym, record};
-use crate::dynamics::symbolic::{Var, VarKind};
-use crate::model::Chain;
+use super::{Workspace, rnea};
+use crate::model::{Chain, ChainModel};
+use crate::symbolic::trace::{Node, Sym, record};
+use crate::symbolic::{Var, VarKind};
 
 /// Samples evaluated together: the width of every register.
 pub const LANES: usize = 16;
@@ -88,10 +88,11 @@ impl InverseTape {
     pub fn new(chain: &Chain) -> InverseTape {
         let n = chain.dof();
         let (tau, program) = record(|| {
-            let mut ws = Workspace::<Sym>::new(chain);
+            let model = ChainModel::<Sym>::compile(chain);
+            let mut ws = Workspace::new(&model);
             let input = |f: fn(usize) -> Var| -> Vec<Sym> { (0..n).map(|i| Sym::input(f(i))).collect() };
             let (q, qd, qdd) = (input(Var::q), input(Var::qd), input(Var::qdd));
-            rnea(&mut ws, &q, &qd, &qdd).iter().copied().collect::<Vec<Sym>>()
+            rnea(&model, &mut ws, &q, &qd, &qdd).iter().copied().collect::<Vec<Sym>>()
         });
         let node = |k: usize| program.node(Sym::from_index(k));
         let leaf = |k: usize| matches!(node(k), Node::Const(_) | Node::Input(_));
@@ -221,7 +222,7 @@ impl InverseTape {
         regs[1][lane] = qd;
         regs[2][lane] = qdd;
         if self.trig[i] {
-            let (s, c) = crate::spatial::Number::sin_and_cos(q); // as rnea's joints
+            let (s, c) = crate::math::spatial::Number::sin_and_cos(q); // as rnea's joints
             regs[3][lane] = s;
             regs[4][lane] = c;
         }
@@ -342,7 +343,8 @@ mod tests {
         for chain in chains {
             let n = chain.dof();
             let mut tape = InverseTape::new(&chain);
-            let mut ws = Workspace::new(&chain);
+            let model = ChainModel::compile(&chain);
+            let mut ws = Workspace::new(&model);
             let mut rng = SplitMix64(7);
             let samples = 2 * LANES + 3; // two full blocks and a partial one
             let mut draw = |scale: f64| (0..samples * n).map(|_| scale * rng.sym()).collect::<Vec<f64>>();
@@ -351,7 +353,7 @@ mod tests {
             tape.forces(&q, &qd, &qdd, &mut tau);
             for k in 0..samples {
                 let row = k * n..(k + 1) * n;
-                let want = rnea(&mut ws, &q[row.clone()], &qd[row.clone()], &qdd[row.clone()]);
+                let want = rnea(&model, &mut ws, &q[row.clone()], &qd[row.clone()], &qdd[row.clone()]);
                 assert_eq!(&tau[row], want.as_slice(), "{} sample {k}", chain.name);
             }
         }

@@ -21,7 +21,7 @@ use std::cell::RefCell;
 use std::collections::HashMap;
 
 use super::expr::{Var, VarKind};
-use crate::spatial::Number;
+use crate::math::spatial::Number;
 
 /// A traced number: a node of the program being recorded on this thread.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]

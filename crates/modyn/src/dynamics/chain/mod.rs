@@ -1,0 +1,47 @@
+//! Recursive dynamics of a serial chain (Featherstone, *Rigid Body Dynamics Algorithms*, 2008),
+//! one algorithm a file:
+//!
+//! | file | computes | reference |
+//! |---|---|---|
+//! | [`rnea`] | τ = M q̈ + C q̇ + g, g(q), b = C q̇ + g | Featherstone ch. 5 (recursive Newton–Euler) |
+//! | [`crba`] | M(q) | ch. 6 (composite rigid body) |
+//! | [`forward`] | q̈ = M⁻¹ (τ − b) | CRBA + RNEA + Cholesky (ch. 6.2) |
+//! | [`coriolis`] | C(q, q̇) in Christoffel form | ∂b/∂q̇ = 2C through the RNEA recursion |
+//! | [`energy`] | T(q, q̇), V(q) | ½ Σ vᵀ I v, −Σ m g · c |
+//! | [`kinematics`] | link velocities | RNEA's forward pass |
+//! | [`tape`] | τ along many samples | RNEA traced once, run as a register tape |
+//!
+//! Every algorithm has the shape `(model, workspace, inputs) -> &result in the workspace`: the
+//! [`ChainModel`](crate::model::ChainModel) is compiled once and shared, the [`Workspace`]
+//! holds one thread's scratch and is sized once, so nothing allocates per call. The algorithms
+//! are generic over the scalar so that dual numbers (exact derivatives) and traced symbols (code
+//! emission) flow through them.
+//!
+//! Forward dynamics uses CRBA + Cholesky rather than the articulated-body algorithm: for the
+//! 2-10 module chains modyn is for, the O(n³/6) factorisation of an n × n matrix is a few dozen
+//! flops, both pieces are already needed (M for sizing and printing, RNEA for the bias), and
+//! the mass matrix's factor is exact to rounding where ABA's recursion accumulates more.
+
+pub mod coriolis;
+pub mod crba;
+pub mod energy;
+pub mod forward;
+pub mod kinematics;
+pub mod rnea;
+pub mod tape;
+mod workspace;
+
+pub use coriolis::coriolis_matrix;
+pub use crba::crba;
+pub use energy::{kinetic_energy, potential_energy};
+pub use forward::{NotPositiveDefinite, forward};
+pub use rnea::{bias, gravity, rnea};
+pub use workspace::Workspace;
+
+use crate::math::spatial::Number;
+use crate::model::ChainModel;
+
+/// Panics unless `x` has one value per module of `model`.
+fn check_len<T: Number>(model: &ChainModel<T>, name: &str, x: &[T]) {
+    assert_eq!(x.len(), model.dof(), "{name}: expected {} values (one per module), got {}", model.dof(), x.len());
+}

@@ -1,0 +1,84 @@
+//! Inverse dynamics by the recursive Newton–Euler algorithm (Featherstone 2008, ch. 5), and its
+//! two special cases: the gravity vector g(q) (q̇ = q̈ = 0) and the bias b = C q̇ + g (q̈ = 0).
+
+// The recursions index several per-body arrays by the same i, as the textbook writes them.
+#![allow(clippy::needless_range_loop)]
+
+use nalgebra::{DVector, Vector3};
+
+use super::{Workspace, check_len};
+use crate::math::spatial::{Motion, Number};
+use crate::model::ChainModel;
+
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + g(q) by the recursive Newton–Euler algorithm
+/// (Featherstone 2008, ch. 5). `q` [rad | m], `qd`, `qdd` of length n. Result: `ws.tau`.
+/// Panics on length mismatch.
+pub fn rnea<'w, T: Number>(
+    model: &ChainModel<T>,
+    ws: &'w mut Workspace<T>,
+    q: &[T],
+    qd: &[T],
+    qdd: &[T],
+) -> &'w DVector<T> {
+    check_len(model, "q", q);
+    check_len(model, "qd", qd);
+    check_len(model, "qdd", qdd);
+    let n = model.dof();
+    // gravity as a base acceleration: a₀ = (0, −g)
+    let base = Motion { angular: Vector3::zeros(), linear: -model.gravity };
+    for i in 0..n {
+        let joint = &model.joints[i];
+        let x = joint.transform(q[i]);
+        ws.parent_from_body[i] = x;
+        let s = joint.subspace();
+        let (v_parent, a_parent) =
+            if i == 0 { (Motion::zero(), base) } else { (ws.velocity[i - 1], ws.acceleration[i - 1]) };
+        // forward pass: v_i = X⁻¹ v_{i−1} + S q̇_i,  a_i = X⁻¹ a_{i−1} + S q̈_i + v_i ×ₘ S q̇_i
+        let vj = s.scale(qd[i]);
+        let v = x.motion_to_child(&v_parent) + vj;
+        let a = x.motion_to_child(&a_parent) + s.scale(qdd[i]) + v.cross_motion(&vj);
+        // f_i = I a_i + v_i ×* I v_i
+        ws.force[i] = joint.inertia.times(&a) + v.cross_force(&joint.inertia.times(&v));
+        ws.velocity[i] = v;
+        ws.acceleration[i] = a;
+    }
+    // backward pass: τ_i = Sᵀ f_i,  f_{i−1} += X f_i
+    for i in (0..n).rev() {
+        ws.tau[i] = model.joints[i].project(&ws.force[i]);
+        if i > 0 {
+            let f = ws.parent_from_body[i].force_to_parent(&ws.force[i]);
+            ws.force[i - 1] += f;
+        }
+    }
+    &ws.tau
+}
+
+/// g(q) = RNEA(q, 0, 0) [N | N·m]. Result: `ws.tau`.
+pub fn gravity<'w, T: Number>(model: &ChainModel<T>, ws: &'w mut Workspace<T>, q: &[T]) -> &'w DVector<T> {
+    check_len(model, "q", q);
+    let n = model.dof();
+    // RNEA with q̇ = q̈ = 0: a_i = X⁻¹ a_{i−1} from a₀ = (0, −g), f_i = I_i a_i, τ_i = Sᵀ F_i
+    let mut a = Motion { angular: Vector3::zeros(), linear: -model.gravity };
+    for i in 0..n {
+        let x = model.joints[i].transform(q[i]);
+        ws.parent_from_body[i] = x;
+        a = x.motion_to_child(&a);
+        ws.force[i] = model.joints[i].inertia.times(&a);
+    }
+    for i in (0..n).rev() {
+        ws.tau[i] = model.joints[i].project(&ws.force[i]);
+        if i > 0 {
+            let f = ws.parent_from_body[i].force_to_parent(&ws.force[i]);
+            ws.force[i - 1] += f;
+        }
+    }
+    &ws.tau
+}
+
+/// b(q, q̇) = C(q, q̇) q̇ + g(q) = RNEA(q, q̇, 0). Result: `ws.tau`.
+pub fn bias<'w, T: Number>(model: &ChainModel<T>, ws: &'w mut Workspace<T>, q: &[T], qd: &[T]) -> &'w DVector<T> {
+    let zeros = std::mem::take(&mut ws.zeros);
+    rnea(model, ws, q, qd, zeros.as_slice());
+    ws.zeros = zeros;
+    &ws.tau
+}
