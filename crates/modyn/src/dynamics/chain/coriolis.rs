@@ -1,6 +1,9 @@
 //! The Coriolis matrix C(q, q̇) of a serial chain in Christoffel form, by differentiating the
 //! RNEA recursion along q̇.
 
+// The recursions index several per-body arrays by the same i, as the textbook writes them.
+#![allow(clippy::needless_range_loop)]
+
 use nalgebra::DMatrix;
 
 use super::kinematics::velocities;

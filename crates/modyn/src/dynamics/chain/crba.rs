@@ -1,6 +1,9 @@
 //! The joint-space mass matrix M(q) by the composite-rigid-body algorithm (Featherstone 2008,
 //! ch. 6).
 
+// The recursions index several per-body arrays by the same i, as the textbook writes them.
+#![allow(clippy::needless_range_loop)]
+
 use nalgebra::DMatrix;
 
 use super::{Workspace, check_len};

@@ -1,6 +1,9 @@
 //! Forward dynamics q̈ = M(q)⁻¹ (τ − b(q, q̇)): CRBA for M, RNEA for b, and a Cholesky solve
 //! in place (Featherstone 2008, ch. 6.2).
 
+// The recursions index several per-body arrays by the same i, as the textbook writes them.
+#![allow(clippy::needless_range_loop)]
+
 use nalgebra::{DMatrix, DVector};
 
 use super::crba::crba_at_transforms;
