@@ -1,8 +1,5 @@
 //! Kinetic and potential energy of a serial chain, for energy audits and the Lagrange route.
 
-// The recursions index several per-body arrays by the same i, as the textbook writes them.
-#![allow(clippy::needless_range_loop)]
-
 use nalgebra::Vector3;
 
 use super::kinematics::velocities;

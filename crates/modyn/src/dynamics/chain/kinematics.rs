@@ -2,9 +2,6 @@
 //! velocities, by the forward pass of the recursive Newton–Euler algorithm (Featherstone 2008,
 //! ch. 5.3).
 
-// The recursions index several per-body arrays by the same i, as the textbook writes them.
-#![allow(clippy::needless_range_loop)]
-
 use super::Workspace;
 use crate::math::spatial::{Motion, Number};
 use crate::model::ChainModel;
