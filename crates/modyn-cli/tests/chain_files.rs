@@ -7,9 +7,9 @@ use std::process::{Command, Output};
 
 use nalgebra::{Isometry3, Matrix3, Point3, Rotation3, Translation3, Unit, Vector3};
 
-use modyn::model::file::builtin;
+use modyn::input::SourceFile;
+use modyn::input::builtin;
 use modyn::model::{Chain, JointKind, Model};
-use modyn::source::SourceFile;
 
 fn manifest() -> &'static Path {
     Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
@@ -24,7 +24,7 @@ fn stderr(o: &Output) -> String {
 }
 
 fn load_chain(path: &Path) -> Chain {
-    match modyn::model::load(path) {
+    match modyn::input::model::load(path) {
         Ok((Model::Chain(c), _)) => c,
         Ok((Model::Vehicle(_), _)) => panic!("{} is not a chain", path.display()),
         Err(e) => panic!("{}: {e}", path.display()),
@@ -32,7 +32,7 @@ fn load_chain(path: &Path) -> Chain {
 }
 
 fn parse_chain(text: &str) -> Chain {
-    match modyn::model::parse(&SourceFile::from_text("t.toml", text)) {
+    match modyn::input::model::parse(&SourceFile::from_text("t.toml", text)) {
         Ok((Model::Chain(c), _)) => c,
         Ok(_) => panic!("not a chain"),
         Err(e) => panic!("{e}"),
@@ -73,7 +73,7 @@ fn every_shipped_chain_model_loads_and_checks() {
         assert!(names.iter().any(|n| n == expected), "{expected} not shipped: {names:?}");
     }
     for (path, name) in files.iter().zip(&names) {
-        let (model, warnings) = modyn::model::load(path).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let (model, warnings) = modyn::input::model::load(path).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(warnings.is_empty(), "{name}: {warnings:?}");
         let Model::Chain(c) = model else { panic!("{name} is not a chain") };
         assert_eq!(c.name, name.trim_end_matches(".toml"), "the name key matches the file name");

@@ -1,14 +1,14 @@
 //! Forward simulation of serial chains: energy conservation, a closed form, bad scenarios.
 
+use modyn::input::SourceFile;
+use modyn::input::builtin;
 use modyn::model::ChainModel;
-use modyn::model::file::builtin;
 use modyn::sim::chain::{self, ChainScenario, simulate};
 use modyn::sim::inputs::Program;
 use modyn::sim::integrator::{Method, Tolerances};
-use modyn::source::SourceFile;
 
 fn scenario(chain: &modyn::model::Chain, text: &str) -> ChainScenario {
-    chain::parse(&SourceFile::from_text("s.toml", text), chain).unwrap()
+    modyn::input::scenario::parse_chain(&SourceFile::from_text("s.toml", text), chain).unwrap()
 }
 
 const FREE: &str = "[solver]\nt_end_s = 3.0\nrtol = 1e-12\natol = 1e-14\nmethod = \"dop853\"\n";
@@ -74,16 +74,22 @@ fn small_pendulum_swings_with_the_textbook_period() {
 #[test]
 fn bad_scenarios_name_the_key() {
     let c = builtin::chain("trttr.toml").unwrap();
-    let err = chain::parse(&SourceFile::from_text("s.toml", format!("[initial.position]\nq9 = 1.0\n{FREE}")), &c)
-        .unwrap_err();
+    let err = modyn::input::scenario::parse_chain(
+        &SourceFile::from_text("s.toml", format!("[initial.position]\nq9 = 1.0\n{FREE}")),
+        &c,
+    )
+    .unwrap_err();
     assert_eq!(err.key.as_deref(), Some("initial.position.q9"));
     assert!(err.message.contains("unknown module") && err.message.contains("q1"), "{err}");
-    let err =
-        chain::parse(&SourceFile::from_text("s.toml", format!("[inputs.damping]\nq2 = -1.0\n{FREE}")), &c).unwrap_err();
+    let err = modyn::input::scenario::parse_chain(
+        &SourceFile::from_text("s.toml", format!("[inputs.damping]\nq2 = -1.0\n{FREE}")),
+        &c,
+    )
+    .unwrap_err();
     assert!(err.message.contains("non-negative"), "{err}");
     // one module past the simulator's compiled state lengths: the model is named, not the scenario
     let long = modyn::samples::serial_chain(chain::MAX_MODULES + 1);
-    let err = chain::parse(&SourceFile::from_text("s.toml", FREE), &long).unwrap_err();
+    let err = modyn::input::scenario::parse_chain(&SourceFile::from_text("s.toml", FREE), &long).unwrap_err();
     assert!(err.message.contains("`serial-13` has 13 modules") && err.message.contains("up to 12"), "{err}");
 }
 

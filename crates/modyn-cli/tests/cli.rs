@@ -110,7 +110,7 @@ fn eom_json_has_the_reduced_and_full_matrices() {
     assert_eq!(doc["mass_matrix"].as_array().unwrap().len(), 6);
     let mbar: Vec<Vec<f64>> = serde_json::from_value(doc["reduced_mass_matrix"].clone()).unwrap();
     // the same numbers as the library gives
-    let v = modyn::model::file::builtin::articulated_inspection();
+    let v = modyn::input::builtin::articulated_inspection();
     let q = nalgebra::SVector::from([0.0, 0.0, 0.0, 0.3, 0.1, 0.0]);
     let e = modyn::dynamics::vehicle::eom(&v, &q, &nalgebra::Vector2::new(1.5, -0.2)).unwrap();
     assert_eq!(mbar[0][1], e.reduced_mass_matrix[(0, 1)]);

@@ -6,13 +6,13 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use modyn::dynamics::chain::{Workspace, rnea};
+use modyn::input::SourceFile;
+use modyn::input::builtin;
 use modyn::model::Chain;
 use modyn::model::ChainModel;
-use modyn::model::file::builtin;
 use modyn::sim::inverse::{InverseError, InverseRun, TaskForces, inverse};
 use modyn::sim::sampling::SamplingError;
-use modyn::sim::task::{self, Task};
-use modyn::source::SourceFile;
+use modyn::sim::task::Task;
 
 const G: f64 = 9.81;
 
@@ -25,11 +25,11 @@ fn chain(file: &str) -> Chain {
 }
 
 fn task_for(chain: &Chain, text: &str) -> Task {
-    task::parse(&SourceFile::from_text("t.toml", text), chain).unwrap_or_else(|e| panic!("{e}"))
+    modyn::input::task::parse(&SourceFile::from_text("t.toml", text), chain).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn shipped_task(path: &str, chain: &Chain) -> Task {
-    task::load(&manifest().join(path), chain).unwrap_or_else(|e| panic!("{e}"))
+    modyn::input::task::load(&manifest().join(path), chain).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -191,7 +191,7 @@ fn assert_energy_balance(name: &str, r: &InverseRun) {
 /// on the six-module arm (rotated frames, inertia products, ends not at rest).
 #[test]
 fn the_work_of_the_drives_is_the_change_in_energy() {
-    for (path, model, _) in modyn::sim::task::builtin::TASKS {
+    for (path, model, _) in modyn::input::builtin::TASKS {
         let c = chain(model);
         let r = inverse(&ChainModel::compile(&c), &shipped_task(path, &c), 0.01).unwrap();
         assert_energy_balance(path, &r);
@@ -436,7 +436,8 @@ fn bad_task_files_are_refused_clearly() {
     ];
     for (name, text, needles) in cases {
         assert_ne!(text, &good, "{name}: the replacement did not apply");
-        let err = task::parse(&SourceFile::from_text("t.toml", text.clone()), &c).unwrap_err().to_string();
+        let err =
+            modyn::input::task::parse(&SourceFile::from_text("t.toml", text.clone()), &c).unwrap_err().to_string();
         for needle in *needles {
             assert!(err.contains(needle), "{name}: `{needle}` not in:\n{err}");
         }

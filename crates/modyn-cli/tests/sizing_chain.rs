@@ -4,11 +4,10 @@
 
 use std::f64::consts::PI;
 
+use modyn::input::builtin;
 use modyn::model::ChainModel;
 use modyn::model::drive::Drive;
-use modyn::model::file::builtin;
 use modyn::sim::inverse::inverse;
-use modyn::sizing::catalogue;
 use modyn::sizing::chain::{drives_along, guide_friction_n, screw_at_state, select_at_state};
 use modyn::sizing::selection::Limits;
 
@@ -22,7 +21,7 @@ const TOL: f64 = 1e-12;
 /// Inverse dynamics of `chain` along `tasks/trttr-demining.toml`, every 10 ms.
 fn shipped_task_run(chain: &modyn::model::Chain) -> modyn::sim::inverse::InverseRun {
     let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../..")).join("tasks/trttr-demining.toml");
-    inverse(&ChainModel::compile(chain), &modyn::sim::task::load(&path, chain).unwrap(), 0.01).unwrap()
+    inverse(&ChainModel::compile(chain), &modyn::input::task::load(&path, chain).unwrap(), 0.01).unwrap()
 }
 
 #[test]
@@ -54,7 +53,7 @@ fn at_the_operating_point_every_motor_is_judged_against_the_points_own_requireme
     use modyn::sizing::selection::{CheckKind, Verdict};
     let c = builtin::trttr_demining();
     let s = screw_at_state(&c, 0, c.operating_point.as_ref().unwrap()).unwrap();
-    let cat = catalogue::builtin();
+    let cat = modyn::input::builtin::catalogue();
     let limits = Limits::default();
     let sel = select_at_state(&cat, &s, &limits).unwrap();
     assert_eq!(sel.feasible.len() + sel.rejected.len(), cat.motors.len(), "every motor is judged once");
@@ -118,7 +117,7 @@ fn power_scale(run: &modyn::sim::inverse::InverseRun, i: usize) -> f64 {
 fn lossless_drives_pass_the_joint_power_to_the_motor_unchanged() {
     let c = without_losses(false);
     let run = shipped_task_run(&c);
-    let cat = catalogue::builtin();
+    let cat = modyn::input::builtin::catalogue();
     let drives = drives_along(&c, &run, &cat, &Limits::default()).unwrap();
     assert_eq!(drives.iter().map(|d| d.module.as_str()).collect::<Vec<_>>(), ["v1", "q1"]);
     for d in &drives {
@@ -140,7 +139,7 @@ fn lossless_drives_pass_the_joint_power_to_the_motor_unchanged() {
 fn guide_friction_and_the_screw_shaft_take_their_power_at_every_sample() {
     let c = without_losses(true);
     let run = shipped_task_run(&c);
-    let cat = catalogue::builtin();
+    let cat = modyn::input::builtin::catalogue();
     let drives = drives_along(&c, &run, &cat, &Limits::default()).unwrap();
     let v1 = &run.modules[0];
     let (friction_n, lead_m) = (0.02 * 166.88 * 9.81, 0.008);
@@ -161,7 +160,7 @@ fn guide_friction_and_the_screw_shaft_take_their_power_at_every_sample() {
 fn the_screw_checks_run_on_the_shipped_model() {
     let c = builtin::trttr_demining();
     let run = shipped_task_run(&c);
-    let cat = catalogue::builtin();
+    let cat = modyn::input::builtin::catalogue();
     let drives = drives_along(&c, &run, &cat, &Limits::default()).unwrap();
     let screw = drives[0].screw.as_ref().expect("v1 is a ball screw");
     // the model gives root diameter, length and fixity: critical speed and buckling are checked
@@ -198,7 +197,7 @@ fn size_prints_table_1s_keys_and_a_motor_as_json() {
     ] {
         assert!(rel(v[key].as_f64().unwrap(), value) < 1e-15, "{key}");
     }
-    let cat = catalogue::builtin();
+    let cat = modyn::input::builtin::catalogue();
     let best = select_at_state(&cat, &s, &Limits::default()).unwrap().best().unwrap().motor.name.clone();
     assert_eq!(v["selected_motor"].as_str(), Some(best.as_str()));
     // both drives sized along the task, each with a choice or the nearest miss
@@ -233,7 +232,7 @@ fn size_on_the_vehicle_picks_a_wheel_motor_for_the_vertical_pipe() {
     let inputs = modyn::report::traction::TractionInputs::from_vehicle(&vehicle).unwrap();
     let torque = inputs.row(90.0).unwrap().min_press_wheel_torque_nm.unwrap();
     assert!(rel(v["wheel_torque_nm"].as_f64().unwrap(), torque) < 1e-15);
-    let cat = catalogue::builtin();
+    let cat = modyn::input::builtin::catalogue();
     let best = modyn::report::traction::wheel_motor_selection(torque, &cat, &Limits::default()).unwrap();
     assert_eq!(v["selected_motor"].as_str(), Some(best.best().unwrap().motor.name.as_str()));
 }

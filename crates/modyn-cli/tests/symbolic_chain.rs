@@ -5,8 +5,9 @@
 //! forms, not numbers).
 
 use modyn::dynamics::chain::{Workspace, coriolis_matrix, crba, gravity, kinetic_energy, potential_energy, rnea};
+use modyn::input::model::load;
 use modyn::model::ChainModel;
-use modyn::model::{Chain, JointKind, Model, load};
+use modyn::model::{Chain, JointKind, Model};
 use modyn::samples::SplitMix64;
 use modyn::symbolic::{ChainEquations, Expr, Rational, SymbolicError, Var, derive_chain};
 

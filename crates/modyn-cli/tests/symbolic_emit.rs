@@ -11,8 +11,9 @@ use std::path::Path;
 use std::process::Command;
 
 use modyn::dynamics::chain::{Workspace, coriolis_matrix, crba, gravity};
+use modyn::input::model::load;
 use modyn::model::ChainModel;
-use modyn::model::{Chain, JointKind, Model, load};
+use modyn::model::{Chain, JointKind, Model};
 use modyn::samples::SplitMix64;
 use modyn::symbolic::{Language, chain_code, emit};
 

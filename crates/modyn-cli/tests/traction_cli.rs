@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use modyn::model::file::builtin;
+use modyn::input::builtin;
 use modyn::sizing::traction::{TractionRobot, traction_row};
 
 fn modyn(args: &[&str]) -> Output {

@@ -140,11 +140,12 @@ fn algorithms<'a>(model: &'a ChainModel, s: &'a Samples, only_scaling: bool) -> 
 /// beforehand ([`InverseTape`]), the generic RNEA on the same states, and the full analysis
 /// ([`inverse`]: totals integrated exactly, peaks refined, energy audit).
 fn along_task(root: &std::path::Path, reps: usize, calls: usize) -> Vec<String> {
-    let (Model::Chain(chain), _) = modyn::model::load(&root.join("models/trttr-demining.toml")).expect("shipped model")
+    let (Model::Chain(chain), _) =
+        modyn::input::model::load(&root.join("models/trttr-demining.toml")).expect("shipped model")
     else {
         panic!("trttr-demining is a chain model");
     };
-    let task = modyn::sim::task::load(&root.join("tasks/trttr-demining.toml"), &chain).expect("shipped task");
+    let task = modyn::input::task::load(&root.join("tasks/trttr-demining.toml"), &chain).expect("shipped task");
     let times: Vec<f64> = (0..1000).map(|k| task.duration_s * k as f64 / 999.0).collect();
     let mut tau = vec![0.0; times.len() * chain.dof()];
     let mut fast = TaskForces::new(&chain, &task).expect("task fits");
@@ -218,7 +219,7 @@ fn main() {
     });
     for name in models {
         let (Model::Chain(chain), _) =
-            modyn::model::load(&root.join(format!("models/{name}.toml"))).expect("shipped model")
+            modyn::input::model::load(&root.join(format!("models/{name}.toml"))).expect("shipped model")
         else {
             panic!("{name} is a chain model");
         };

@@ -11,16 +11,17 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use criterion::{Criterion, criterion_group};
-use modyn::model::file::builtin;
+use modyn::input::builtin;
+use modyn::input::builtin::case;
 use modyn::model::{Vehicle, WheelEnergy};
 use modyn::sim::integrator::{Dop853, Dopri5, Ending, Integrator, NoEvent, OdeSystem, Tolerances};
-use modyn::sim::scenario::{Scenario, builtin::case};
+use modyn::sim::scenario::Scenario;
 use modyn::sim::vehicle::{STATE_LEN, VehicleOde, simulate};
 use nalgebra::SVector;
 
 fn setup(mode: WheelEnergy) -> (Vehicle, Scenario) {
     let v = builtin::articulated_inspection().with_wheel_energy(mode);
-    let s = case(2, &v).expect("built-in case 2");
+    let s = case(2, &v);
     (v, s)
 }
 

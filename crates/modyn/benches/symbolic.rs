@@ -9,7 +9,8 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use modyn::model::{Model, load};
+use modyn::input::model::load;
+use modyn::model::Model;
 use modyn::symbolic::derive_chain;
 
 fn median_ms(chain: &modyn::model::Chain, reps: usize) -> f64 {

@@ -30,7 +30,7 @@
 //! | L1, L2, r | joint-to-axle lengths of base and trailer, wheel radius | m |
 //!
 //! ```
-//! use modyn::model::file::builtin;
+//! use modyn::input::builtin;
 //! use modyn::model::WheelEnergy;
 //! use nalgebra::Vector2;
 //! // Seed 001's robot with the paper's wheel term: M̄ at θ = 0 is diag((m_b + m_t) r² + 4 m_w, …).
@@ -46,6 +46,7 @@
 #![allow(clippy::result_large_err)]
 
 pub mod dynamics;
+pub mod input;
 pub mod io;
 pub mod math;
 pub mod model;
@@ -53,5 +54,4 @@ pub mod report;
 pub mod samples;
 pub mod sim;
 pub mod sizing;
-pub mod source;
 pub mod symbolic;

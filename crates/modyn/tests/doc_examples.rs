@@ -2,9 +2,9 @@
 //! format's reference cannot drift from what modyn accepts (a review once found its task
 //! example refused as written).
 
-use modyn::model::file::builtin;
+use modyn::input::SourceFile;
+use modyn::input::builtin;
 use modyn::model::{Chain, Model, Vehicle};
-use modyn::source::SourceFile;
 
 const DOC: &str = include_str!("../../../docs/model-format.md");
 
@@ -18,14 +18,14 @@ fn source(name: &str, text: &str) -> SourceFile {
 }
 
 fn vehicle(name: &str, text: &str) -> Vehicle {
-    match modyn::model::parse(&source(name, text)).unwrap_or_else(|e| panic!("{e}")).0 {
+    match modyn::input::model::parse(&source(name, text)).unwrap_or_else(|e| panic!("{e}")).0 {
         Model::Vehicle(v) => v,
         Model::Chain(_) => panic!("{name} is a vehicle"),
     }
 }
 
 fn chain(name: &str, text: &str) -> Chain {
-    match modyn::model::parse(&source(name, text)).unwrap_or_else(|e| panic!("{e}")).0 {
+    match modyn::input::model::parse(&source(name, text)).unwrap_or_else(|e| panic!("{e}")).0 {
         Model::Chain(c) => c,
         Model::Vehicle(_) => panic!("{name} is a chain"),
     }
@@ -73,13 +73,14 @@ fn every_toml_example_in_the_format_reference_is_accepted() {
     read += 1;
 
     let catalogue = find("[[motor]]");
-    modyn::sizing::catalogue::parse(&source("catalogue", catalogue)).unwrap_or_else(|e| panic!("{e}"));
+    modyn::input::catalogue::parse(&source("catalogue", catalogue)).unwrap_or_else(|e| panic!("{e}"));
     let scenario = find("[solver]\nt_end_s");
-    modyn::sim::scenario::parse(&source("scenario", scenario), &v).unwrap_or_else(|e| panic!("{e}"));
+    modyn::input::scenario::parse(&source("scenario", scenario), &v).unwrap_or_else(|e| panic!("{e}"));
     let chain_scenario = find("[initial.position]");
-    modyn::sim::chain::parse(&source("chain scenario", chain_scenario), &demining).unwrap_or_else(|e| panic!("{e}"));
+    modyn::input::scenario::parse_chain(&source("chain scenario", chain_scenario), &demining)
+        .unwrap_or_else(|e| panic!("{e}"));
     let task = find("[[motions]]");
-    modyn::sim::task::parse(&source("task", task), &demining).unwrap_or_else(|e| panic!("{e}"));
+    modyn::input::task::parse(&source("task", task), &demining).unwrap_or_else(|e| panic!("{e}"));
     read += 4;
 
     assert_eq!(read, blocks.len(), "every example is read by a test above; a new one needs its loader here");

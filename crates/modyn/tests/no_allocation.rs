@@ -6,14 +6,13 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
+use modyn::input::SourceFile;
+use modyn::input::builtin;
+use modyn::input::builtin::case;
 use modyn::model::ChainModel;
-use modyn::model::file::builtin;
 use modyn::sim::integrator::{Dopri5, Integrator, NoEvent};
 use modyn::sim::inverse::inverse;
-use modyn::sim::scenario::builtin::case;
-use modyn::sim::task;
 use modyn::sim::vehicle::VehicleOde;
-use modyn::source::SourceFile;
 use nalgebra::SVector;
 
 struct Counting;
@@ -42,7 +41,7 @@ static GLOBAL: Counting = Counting;
 #[test]
 fn integrating_case_2_allocates_nothing() {
     let v = builtin::articulated_inspection();
-    let s = case(2, &v).unwrap();
+    let s = case(2, &v);
     let mut ode = VehicleOde::new(&v, &s.inputs);
     let y0 = SVector::from([0.0, s.initial.theta_rad, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
     let mut integrator = Dopri5::new(s.tolerances);
@@ -57,8 +56,8 @@ fn integrating_case_2_allocates_nothing() {
 #[test]
 fn inverse_dynamics_allocations_do_not_grow_with_the_samples() {
     let chain = builtin::trttr_demining();
-    let (path, _, text) = task::builtin::TASKS[0];
-    let t = task::parse(&SourceFile::from_text(path, text), &chain).unwrap();
+    let (path, _, text) = modyn::input::builtin::TASKS[0];
+    let t = modyn::input::task::parse(&SourceFile::from_text(path, text), &chain).unwrap();
     let count = |dt: f64| {
         let before = allocations();
         let run = inverse(&ChainModel::compile(&chain), &t, dt).unwrap();

@@ -5,7 +5,7 @@ use modyn::dynamics::lagrange::{mass_matrix, mass_matrix_rate};
 use modyn::dynamics::vehicle::{
     self, PHI_B, PHI_T, PSI, THETA, constraint_jacobian, constraint_jacobian_rate, constraint_matrix, eom,
 };
-use modyn::model::file::builtin;
+use modyn::input::builtin;
 use modyn::model::{Vehicle, WheelEnergy};
 use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
 

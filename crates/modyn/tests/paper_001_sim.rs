@@ -1,15 +1,15 @@
 //! Seed 001's simulation cases (section 4): energy balance, singularity handling.
 
-use modyn::model::file::builtin;
+use modyn::input::SourceFile;
+use modyn::input::builtin;
 use modyn::model::{Vehicle, WheelEnergy};
 use modyn::sim::integrator::Tolerances;
-use modyn::sim::scenario::{self, Scenario};
+use modyn::sim::scenario::Scenario;
 use modyn::sim::vehicle::{SimError, simulate};
-use modyn::source::SourceFile;
 
 fn case(n: u32, v: &Vehicle) -> Scenario {
     let path = format!("{}/scenarios/case{n}.toml", concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
-    scenario::load(path.as_ref(), v).unwrap()
+    modyn::input::scenario::load(path.as_ref(), v).unwrap()
 }
 
 /// Energy audit bound at rtol 1e-10 (the requirement): the residual is the integrator's
@@ -61,11 +61,11 @@ fn both_methods_agree_at_tight_tolerance() {
 #[test]
 fn scenario_method_key_is_checked() {
     let v = builtin::articulated_inspection();
-    let text = modyn::sim::scenario::builtin::CASES[0].1.replace("atol = 1e-8", "atol = 1e-8\nmethod = \"dop853\"");
-    let s = scenario::parse(&SourceFile::from_text("m.toml", text.clone()), &v).unwrap();
+    let text = modyn::input::builtin::CASES[0].1.replace("atol = 1e-8", "atol = 1e-8\nmethod = \"dop853\"");
+    let s = modyn::input::scenario::parse(&SourceFile::from_text("m.toml", text.clone()), &v).unwrap();
     assert_eq!(s.method, modyn::sim::integrator::Method::Dop853);
     let bad = text.replace("\"dop853\"", "\"euler\"");
-    let err = scenario::parse(&SourceFile::from_text("m.toml", bad), &v).unwrap_err();
+    let err = modyn::input::scenario::parse(&SourceFile::from_text("m.toml", bad), &v).unwrap_err();
     assert_eq!(err.key.as_deref(), Some("solver.method"));
     assert!(err.message.contains("dopri5") && err.message.contains("dop853"), "{err}");
 }
@@ -124,7 +124,7 @@ fn starting_at_180_degrees_with_equal_lengths_is_rejected() {
         std::fs::read_to_string(format!("{}/scenarios/case1.toml", concat!(env!("CARGO_MANIFEST_DIR"), "/../..")))
             .unwrap();
     let text = text.replace("theta_deg = 10.0", "theta_deg = 180.0");
-    let err = scenario::parse(&SourceFile::from_text("bad.toml", text), &v).unwrap_err();
+    let err = modyn::input::scenario::parse(&SourceFile::from_text("bad.toml", text), &v).unwrap_err();
     assert_eq!(err.key.as_deref(), Some("initial.theta_deg"));
     assert!(err.message.contains("singular"), "{err}");
 }

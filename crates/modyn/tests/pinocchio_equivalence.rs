@@ -4,7 +4,7 @@
 //! `crates/modyn/tests/data/pinocchio_reference.json` is written by `bench/pinocchio_reference.py`, which runs
 //! Pinocchio (the `pin` 4.1.0 wheel the anchors pinned) on the anchors' URDF files at 5 seeded
 //! states per model; its `generated_by` header records the command. This test loads the shipped
-//! TOML models `models/NAME.toml` with `modyn::model::load`, first checks that they are the robot
+//! TOML models `models/NAME.toml` with `modyn::input::model::load`, first checks that they are the robot
 //! Pinocchio parsed (same joints, axes, placements and inertial parameters), then compares at
 //! every state: τ = RNEA(q, v, a), M(q), q̈ = forward(q, v, τ), the bias (Pinocchio's
 //! nonLinearEffects), g(q), the Coriolis matrix C(q, v) and C·v, and both energies.
@@ -117,7 +117,7 @@ fn reference() -> Reference {
 
 fn load_chain(name: &str) -> Chain {
     let path = manifest().join("models").join(format!("{name}.toml"));
-    match modyn::model::load(&path) {
+    match modyn::input::model::load(&path) {
         Ok((Model::Chain(c), _)) => c,
         Ok((Model::Vehicle(_), _)) => panic!("{} is not a chain", path.display()),
         Err(e) => panic!("{}: {e}", path.display()),

@@ -2,7 +2,7 @@
 //! M_m = 1.93 N·m, seed 001's smart servos (no continuous rating), a requirement nothing meets,
 //! and a duty cycle checked with each motor's own rotor inertia.
 
-use modyn::sizing::catalogue::{self, Catalogue, NM_PER_KGCM, rpm_to_rad_s};
+use modyn::sizing::catalogue::{Catalogue, NM_PER_KGCM, rpm_to_rad_s};
 use modyn::sizing::duty::{MotorCycle, MotorSample};
 use modyn::sizing::selection::{
     Candidate, CheckKind, Fit, Limits, Requirements, Selection, SelectionError, Verdict, select, select_for_cycle,
@@ -28,7 +28,7 @@ fn seed_000(safety_factor: f64) -> (Catalogue, Requirements, Limits) {
         mean_speed_rad_s: Some(n),
         load_inertia_kg_m2: None,
     };
-    (catalogue::builtin(), requirements, Limits { safety_factor, ..Limits::default() })
+    (modyn::input::builtin::catalogue(), requirements, Limits { safety_factor, ..Limits::default() })
 }
 
 /// The feasible motors lighter than the paper's 8.3 kg one, with their fit.
@@ -100,7 +100,7 @@ fn nothing_fits_names_the_nearest_motor_and_its_limit() {
         mean_speed_rad_s: None,
         load_inertia_kg_m2: None,
     };
-    let catalogue = catalogue::builtin();
+    let catalogue = modyn::input::builtin::catalogue();
     let selection = select(&catalogue, &requirements, &Limits::default()).unwrap();
     assert!(selection.feasible.is_empty());
     let err = selection.best().unwrap_err();
@@ -130,7 +130,7 @@ fn seed_001_servo_without_a_continuous_rating_gets_a_warning() {
         mean_speed_rad_s: None,
         load_inertia_kg_m2: None,
     };
-    let catalogue = catalogue::builtin();
+    let catalogue = modyn::input::builtin::catalogue();
     let limits = Limits { safety_factor: 1.0, ..Limits::default() };
     let selection = select(&catalogue, &requirements, &limits).unwrap();
     let rsbl = candidate(&selection, "Waveshare RSBL120-24");
@@ -154,7 +154,7 @@ fn seed_001_servo_without_a_continuous_rating_gets_a_warning() {
 fn a_duty_cycle_is_checked_with_each_motors_rotor() {
     let s = |t_s, speed_rad_s| MotorSample { t_s, torque_nm: 1.0, speed_rad_s };
     let cycle = MotorCycle::new(vec![s(0.0, 0.0), s(0.1, 300.0), s(1.0, 300.0)], 1e-3, 0.0).unwrap();
-    let catalogue = catalogue::builtin();
+    let catalogue = modyn::input::builtin::catalogue();
     let selection = select_for_cycle(&catalogue, &cycle, &Limits::default()).unwrap();
     let siemens = candidate(&selection, "Siemens 1FT7044-AK7");
     assert!((siemens.requirements.peak_torque_nm - (1.0 + 5.43e-4 * 3000.0)).abs() < TOL);

@@ -3,7 +3,7 @@
 //! appendix's simulate.m forms.
 
 use modyn::dynamics::vehicle::eom;
-use modyn::model::file::builtin;
+use modyn::input::builtin;
 use modyn::model::{Vehicle, WheelEnergy};
 use modyn::samples::SplitMix64;
 use modyn::symbolic::{Expr, Language, Rational, Var, VehicleEquations, derive_vehicle, emit};

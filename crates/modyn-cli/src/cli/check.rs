@@ -30,7 +30,7 @@ pub fn run(model_path: &Path, scenario: Option<&Path>) -> anyhow::Result<()> {
                 );
             }
             if let Some(path) = scenario {
-                let sc = modyn::sim::chain::load(path, c)?;
+                let sc = modyn::input::scenario::load_chain(path, c)?;
                 report += &format!(
                     "{}: ok — chain scenario `{}`, {} s, rtol {:e}, atol {:e}\n",
                     path.display(),
@@ -62,7 +62,7 @@ pub fn run(model_path: &Path, scenario: Option<&Path>) -> anyhow::Result<()> {
         );
     }
     if let Some(path) = scenario {
-        let s = modyn::sim::scenario::load(path, v)?;
+        let s = modyn::input::scenario::load(path, v)?;
         report += &format!(
             "{}: ok — scenario `{}`, {} s, rtol {:e}, atol {:e}\n",
             path.display(),

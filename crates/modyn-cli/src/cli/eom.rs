@@ -318,7 +318,7 @@ mod tests {
     fn rotated_frames_get_a_note_before_the_long_derivation() {
         let load = |name: &str| {
             let path = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../..")).join(format!("models/{name}.toml"));
-            match modyn::model::load(&path).unwrap().0 {
+            match modyn::input::model::load(&path).unwrap().0 {
                 Model::Chain(c) => c,
                 Model::Vehicle(_) => panic!("{name} is a chain"),
             }

@@ -45,7 +45,7 @@ pub fn run(
             .into());
         }
     };
-    let task = modyn::sim::task::load(task_path, &chain)?;
+    let task = modyn::input::task::load(task_path, &chain)?;
     let run = inverse(&ChainModel::compile(&chain), &task, sample_dt_s.unwrap_or(DEFAULT_SAMPLE_DT_S))?;
     let Some(dir) = out else {
         let text = match format {

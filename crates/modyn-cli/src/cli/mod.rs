@@ -215,7 +215,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 pub fn exit_code_for(err: &anyhow::Error) -> ExitCode {
     let user = err.chain().any(|e| {
         e.is::<UserError>()
-            || e.is::<modyn::source::LoadError>()
+            || e.is::<modyn::input::LoadError>()
             || e.is::<modyn::sim::vehicle::SimError>()
             || e.is::<modyn::sim::chain::ChainSimError>()
             || e.is::<modyn::dynamics::vehicle::Singular>()
@@ -250,7 +250,7 @@ fn warn_if_png_lacks_text() {
 
 /// Loads a model and prints its warnings to standard error.
 fn load_model(path: &std::path::Path) -> anyhow::Result<modyn::model::Model> {
-    let (model, warnings) = modyn::model::load(path)?;
+    let (model, warnings) = modyn::input::model::load(path)?;
     for w in warnings {
         eprintln!("warning: {}: {}", path.display(), w.0);
     }

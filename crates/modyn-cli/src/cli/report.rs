@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use modyn::model::file::builtin;
+use modyn::input::builtin;
 
 pub fn run(out: &Path) -> anyhow::Result<()> {
     let index = modyn::report::write_report(out, &builtin::articulated_inspection())?;

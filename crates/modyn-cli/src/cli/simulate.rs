@@ -21,7 +21,7 @@ pub fn run(
         Model::Vehicle(v) => v,
         Model::Chain(c) => return chain(&c, model_path, scenario_path, sample_dt_s, format, out),
     };
-    let scenario = modyn::sim::scenario::load(scenario_path, &v)?;
+    let scenario = modyn::input::scenario::load(scenario_path, &v)?;
     let run = simulate(&v, &scenario, sample_dt_s)?;
     let text = match format {
         CsvOrJson::Csv => run_csv(&run),
@@ -97,7 +97,7 @@ fn chain(
     out: Option<&Path>,
 ) -> anyhow::Result<()> {
     use modyn::report::chain::{run_csv, run_json, write_plots};
-    let scenario = modyn::sim::chain::load(scenario_path, c)?;
+    let scenario = modyn::input::scenario::load_chain(scenario_path, c)?;
     let run = modyn::sim::chain::simulate(&modyn::model::ChainModel::compile(c), &scenario, sample_dt_s)?;
     let text = match format {
         CsvOrJson::Csv => run_csv(c, &run),

@@ -10,7 +10,7 @@ use modyn::report::sizing::{chain_json, chain_text, choice_text, selection_json,
 use modyn::report::traction::{TractionInputs, wheel_motor_selection};
 use modyn::sim::inverse::inverse;
 use modyn::sim::sampling::DEFAULT_SAMPLE_DT_S;
-use modyn::sizing::catalogue::{self, Catalogue};
+use modyn::sizing::catalogue::Catalogue;
 use modyn::sizing::selection::Limits;
 
 /// What `modyn size` was asked.
@@ -26,8 +26,8 @@ pub struct Options<'a> {
 pub fn run(o: &Options) -> anyhow::Result<()> {
     let model = super::load_model(o.model)?;
     let cat = match o.catalogue {
-        Some(path) => catalogue::load(path)?,
-        None => catalogue::builtin(),
+        Some(path) => modyn::input::catalogue::load(path)?,
+        None => modyn::input::builtin::catalogue(),
     };
     for w in cat.consistency_warnings() {
         eprintln!("warning: catalogue: {w}");
@@ -43,7 +43,7 @@ pub fn run(o: &Options) -> anyhow::Result<()> {
     };
     let run = match o.task {
         Some(path) => {
-            let task = modyn::sim::task::load(path, &chain)?;
+            let task = modyn::input::task::load(path, &chain)?;
             Some(inverse(&ChainModel::compile(&chain), &task, DEFAULT_SAMPLE_DT_S)?)
         }
         None => None,

@@ -436,7 +436,7 @@ pub fn reduced_kinetic_energy(v: &Vehicle, theta_rad: f64, eta_dot: &Vector2<f64
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::file::builtin;
+    use crate::input::builtin;
 
     /// The simulator's one-division form equals solving M̄ η̈ = Γ̄ − C̄ η̇ from [`BodySpeeds::dynamics`]:
     /// two orderings of ~60 flops, so agreement to 1e-12 relative (1/D up to ~20/(L1 + L2) here).

@@ -28,7 +28,7 @@ impl<T: Number> ChainModel<T> {
     /// use modyn::dynamics::chain::{Workspace, gravity};
     /// use modyn::model::ChainModel;
     /// // a 1 kg bob 0.5 m from a horizontal axis: g(q) = m g l sin q
-    /// let chain = modyn::model::file::builtin::chain("pendulum.toml").unwrap();
+    /// let chain = modyn::input::builtin::chain("pendulum.toml").unwrap();
     /// let model = ChainModel::compile(&chain);
     /// let mut ws = Workspace::new(&model);
     /// let q = 0.3_f64;

@@ -1,17 +1,22 @@
-//! Robot descriptions: what the user writes (TOML files) and the validated, immutable models
-//! the algorithms take.
+//! Robot descriptions — plain, validated, immutable data (what `input` reads from the files) —
+//! and the compiled form the chain algorithms take ([`ChainModel`]).
 
 pub mod chain;
 mod chain_model;
 pub mod drive;
-mod drive_file;
-pub mod file;
-pub mod traction;
-mod traction_file;
 pub mod vehicle;
+pub mod wall_press;
 
 pub use chain::{Body, Chain, ChainModule, ChainState, JointKind};
 pub use chain_model::{ChainModel, ModuleConstants};
-pub use file::{Model, Warning, load, parse};
-pub use traction::{DrivenWheels, TractionSetup, WallPress};
 pub use vehicle::{Module, SINGULARITY_MARGIN, Vehicle, WheelEnergy, Wheels};
+pub use wall_press::{DrivenWheels, TractionSetup, WallPress};
+
+/// A validated robot model.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Model {
+    /// A center-articulated two-module vehicle (seed 001).
+    Vehicle(Vehicle),
+    /// A serial chain of translation and rotation modules on a fixed base (seed 000's arm).
+    Chain(Chain),
+}

@@ -23,9 +23,9 @@ pub fn write_report(dir: &Path, vehicle: &Vehicle) -> Result<PathBuf, vehicle::R
     );
     md += &vehicle::cases_section(dir, vehicle)?;
     md += &traction::section(dir, vehicle)?;
-    let trttr = crate::model::file::builtin::trttr_demining();
+    let trttr = crate::input::builtin::trttr_demining();
     md += &paper000::section(dir, &trttr)?;
-    md += &sizing::section(dir, &trttr, &crate::sizing::catalogue::builtin())?;
+    md += &sizing::section(dir, &trttr, &crate::input::builtin::catalogue())?;
     let index = dir.join("index.md");
     crate::io::write_atomic(&index, md.as_bytes())?;
     Ok(index)

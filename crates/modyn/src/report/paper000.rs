@@ -9,11 +9,11 @@ use std::path::Path;
 use super::inverse::{plot_paths, write_plots};
 use super::vehicle::ReportError;
 use crate::dynamics::chain::{Workspace, rnea};
+use crate::input::SourceFile;
+use crate::input::builtin::TASKS;
 use crate::model::{Chain, ChainModel, ChainState, JointKind};
 use crate::sim::inverse::inverse;
 use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
-use crate::sim::task::builtin::TASKS;
-use crate::source::SourceFile;
 
 /// g in the paper's P_i = m_i g (eq 30: "g = 9.8 m/s2") [m/s²].
 pub(crate) const PAPER_G: f64 = 9.8;
@@ -86,7 +86,7 @@ fn tasks_section(dir: &Path, chain: &Chain) -> Result<String, ReportError> {
     let mut rows = Vec::new();
     let mut figures = String::new();
     for (path, _, text) in TASKS.iter().filter(|(_, model, _)| *model == "trttr-demining.toml") {
-        let task = crate::sim::task::parse(&SourceFile::from_text(*path, *text), chain)?;
+        let task = crate::input::task::parse(&SourceFile::from_text(*path, *text), chain)?;
         let run = inverse(&ChainModel::compile(chain), &task, DEFAULT_SAMPLE_DT_S)
             .map_err(|e| ReportError::Task(e.to_string()))?;
         let plots = plot_paths(dir, &task.name);
@@ -162,7 +162,7 @@ pub fn section(dir: &Path, chain: &Chain) -> Result<String, ReportError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::file::builtin;
+    use crate::input::builtin;
 
     /// v1 translates the whole arm along the horizontal y0 from a base fixed in the world, so the
     /// force it needs is Newton's law for the arm as one system: Q1 = d²/dt² Σ m_i y_i (the

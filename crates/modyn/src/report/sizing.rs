@@ -8,18 +8,18 @@ use serde_json::{Value, json};
 
 use super::plot::{Figure, Panel, Series, write_svg_and_png};
 use super::vehicle::ReportError;
+use crate::input::SourceFile;
+use crate::input::builtin::TASKS;
 use crate::model::drive::Drive;
 use crate::model::{Chain, ChainModel, ChainState};
 use crate::sim::inverse::{InverseRun, inverse};
 use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
-use crate::sim::task::builtin::TASKS;
 use crate::sizing::ball_screw::paper000;
 use crate::sizing::catalogue::{Catalogue, Motor, rad_s_to_rpm};
 use crate::sizing::chain::{
     DriveDuty, ScrewAtState, SizingError, drives_along, guide_friction_n, motion_sign, screw_at_state, select_at_state,
 };
 use crate::sizing::selection::{Candidate, Limits, Requirements, Selection, select};
-use crate::source::SourceFile;
 
 /// Everything `modyn size` computes for a chain.
 pub struct ChainSizing<'c> {
@@ -265,7 +265,7 @@ pub fn section(dir: &Path, chain: &Chain, catalogue: &Catalogue) -> Result<Strin
         .iter()
         .find(|(_, model, _)| *model == "trttr-demining.toml")
         .ok_or_else(|| ReportError::Task("no shipped task for trttr-demining".into()))?;
-    let task = crate::sim::task::parse(&SourceFile::from_text(*path, *text), chain)?;
+    let task = crate::input::task::parse(&SourceFile::from_text(*path, *text), chain)?;
     let run = inverse(&ChainModel::compile(chain), &task, DEFAULT_SAMPLE_DT_S)
         .map_err(|e| ReportError::Task(e.to_string()))?;
     let limits = Limits::default();

@@ -333,7 +333,7 @@ pub fn section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportError> {
     let vertical = table.rows.last().expect("the table ends at 90°");
     md += &format!("{}\n\n", vertical_pipe_sentences(vertical));
     if let Some(torque) = vertical.min_press_wheel_torque_nm {
-        md += &wheel_motor_sentence(torque, &crate::sizing::catalogue::builtin())?;
+        md += &wheel_motor_sentence(torque, &crate::input::builtin::catalogue())?;
     }
     md += "![traction.svg](traction.svg)\n\nEvery 5°: [traction.csv](traction.csv).\n\n";
     Ok(md)
@@ -382,7 +382,7 @@ fn wheel_motor_sentence(torque_nm: f64, catalogue: &Catalogue) -> Result<String,
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::file::builtin;
+    use crate::input::builtin;
 
     #[test]
     fn section_writes_the_csv_and_plot_and_names_the_limit() {

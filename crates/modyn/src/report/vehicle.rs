@@ -173,7 +173,7 @@ pub fn write_plots(dir: &Path, stem: &str, title: &str, runs: &[Labelled]) -> Re
 pub enum ReportError {
     /// A built-in input is invalid (a bug).
     #[error("built-in input: {0}")]
-    Input(#[from] crate::source::InputError),
+    Input(#[from] crate::input::InputError),
     /// A simulation failed.
     #[error("simulating {case}: {source}")]
     Sim {
@@ -244,7 +244,7 @@ pub fn cases_section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportErro
     let mut rows = Vec::new();
     let mut figures = String::new();
     for n in 1..=4 {
-        let scenario = crate::sim::scenario::builtin::case(n, vehicle)?;
+        let scenario = crate::input::builtin::case(n, vehicle);
         let mut runs = Vec::new();
         for v in [&default, &appendix] {
             let sim_err = |source| ReportError::Sim { case: scenario.name.clone(), source };

@@ -1,43 +1,21 @@
 //! Forward simulation of a serial chain: M(q) q̈ + C(q, q̇) q̇ + g(q) = τ(t) − b q̇, with the
 //! work of the inputs integrated in the same ODE, so that T + V − W stays constant.
-//!
-//! Scenario file (values in each module's unit: m or rad, N or N·m, N·s/m or N·m·s/rad):
-//! ```toml
-//! [initial.position]      # per module; missing ones are 0
-//! q1 = 0.5
-//! [initial.velocity]
-//! q1 = 0.0
-//! [inputs.force]          # a number or a program (see sim::inputs); missing ones are 0
-//! q1 = { kind = "sine", amplitude = 0.5, frequency_hz = 1.0 }
-//! [inputs.damping]        # viscous, >= 0
-//! q1 = 0.1
-//! [solver]
-//! t_end_s = 5.0
-//! rtol = 1e-8
-//! atol = 1e-10
-//! ```
+//! The scenario's file format is `input::scenario`.
 //!
 //! The integrators work on fixed-size states (no allocation in the loop), so the simulator is
 //! instantiated for chains of 1 to [`MAX_MODULES`] modules.
 
-use std::collections::BTreeMap;
-use std::path::Path;
 use std::time::Instant;
 
 use nalgebra::SVector;
-use serde::Deserialize;
-use toml::Spanned;
 
-use super::inputs::{Program, ProgramSpec};
+use super::inputs::Program;
 use super::integrator::{
     DenseOutput, Ending, IntegrationError, Integrator, Method, NoEvent, OdeSystem, Solver, Stats, Tolerances,
 };
 use super::sampling::{SamplingError, sample_capacity};
-use super::scenario::SolverFile;
 use crate::dynamics::chain::{Workspace, forward, kinetic_energy, potential_energy};
-use crate::model::file::{Expect, checked};
-use crate::model::{Chain, ChainModel};
-use crate::source::{InputError, LoadError, SourceFile};
+use crate::model::ChainModel;
 
 /// The longest chain [`simulate`] takes.
 pub const MAX_MODULES: usize = 12;
@@ -63,124 +41,6 @@ pub struct ChainScenario {
     pub method: Method,
     /// Output spacing [s].
     pub sample_dt_s: f64,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ScenarioFile {
-    name: Option<Spanned<String>>,
-    #[allow(dead_code)] // free text for the reader of the file
-    description: Option<String>,
-    #[serde(default)]
-    initial: InitialFile,
-    #[serde(default)]
-    inputs: InputsFile,
-    solver: SolverFile,
-}
-
-#[derive(Deserialize, Default)]
-#[serde(deny_unknown_fields)]
-struct InitialFile {
-    #[serde(default)]
-    position: BTreeMap<String, Spanned<f64>>,
-    #[serde(default)]
-    velocity: BTreeMap<String, Spanned<f64>>,
-}
-
-#[derive(Deserialize, Default)]
-#[serde(deny_unknown_fields)]
-struct InputsFile {
-    #[serde(default)]
-    force: BTreeMap<String, Spanned<ProgramSpec>>,
-    #[serde(default)]
-    damping: BTreeMap<String, Spanned<f64>>,
-}
-
-/// Reads a chain scenario for `chain`.
-pub fn load(path: &Path, chain: &Chain) -> Result<ChainScenario, LoadError> {
-    let source = SourceFile::load(path)?;
-    Ok(parse(&source, chain)?)
-}
-
-/// Validates a chain scenario from its text.
-pub fn parse(source: &SourceFile, chain: &Chain) -> Result<ChainScenario, InputError> {
-    let file: ScenarioFile = source.parse()?;
-    let names = chain.coordinate_names();
-    if chain.dof() > MAX_MODULES {
-        return Err(source.error_at(
-            0,
-            None,
-            format!(
-                "the model `{}` has {} modules; simulation takes chains of up to {MAX_MODULES}",
-                chain.name,
-                chain.dof()
-            ),
-        ));
-    }
-    // a per-module table: every key a module, every value checked by `value`
-    fn per_module<V: Clone, F>(
-        source: &SourceFile,
-        names: &[&str],
-        table: &str,
-        map: &BTreeMap<String, Spanned<V>>,
-        default: V,
-        value: F,
-    ) -> Result<Vec<V>, InputError>
-    where
-        F: Fn(&str, &Spanned<V>) -> Result<V, InputError>,
-    {
-        let mut out = vec![default; names.len()];
-        for (key, v) in map {
-            let full = format!("{table}.{key}");
-            let Some(i) = names.iter().position(|n| n == key) else {
-                return Err(source.value_error(
-                    v.span(),
-                    &full,
-                    format!("unknown module `{key}`; the model's modules are {}", names.join(", ")),
-                ));
-            };
-            out[i] = value(&full, v)?;
-        }
-        Ok(out)
-    }
-    let finite = |key: &str, v: &Spanned<f64>| {
-        if v.get_ref().is_finite() {
-            Ok(*v.get_ref())
-        } else {
-            Err(source.value_error(v.span(), key, "expected a finite number"))
-        }
-    };
-    let position = per_module(source, &names, "initial.position", &file.initial.position, 0.0, finite)?;
-    let velocity = per_module(source, &names, "initial.velocity", &file.initial.velocity, 0.0, finite)?;
-    let force = per_module(
-        source,
-        &names,
-        "inputs.force",
-        &file.inputs.force,
-        ProgramSpec(Program::Constant { value: 0.0 }),
-        |key, p| match p.get_ref().0.problem() {
-            Some(problem) => Err(source.value_error(p.span(), key, problem)),
-            None => Ok(*p.get_ref()),
-        },
-    )?
-    .into_iter()
-    .map(|p| p.0)
-    .collect();
-    let damping = per_module(source, &names, "inputs.damping", &file.inputs.damping, 0.0, |key, v| {
-        checked(source, key, "damping", v, Expect::NonNegative)
-    })?;
-    let solver = file.solver.validate(source)?;
-    Ok(ChainScenario {
-        name: source.output_name(file.name, "scenario")?,
-        position,
-        velocity,
-        force,
-        damping,
-        t_end_s: solver.t_end_s,
-        tolerances: solver.tolerances,
-        method: solver.method,
-        sample_dt_s: solver.sample_dt_s,
-    })
 }
 
 /// A chain simulation's output.

@@ -235,11 +235,11 @@ mod tests {
     /// (sine and cosine, a division, 1500 steps with rejections).
     #[test]
     fn avx_and_sse2_loops_give_the_same_bits() {
-        use crate::model::file::builtin;
+        use crate::input::builtin;
         use crate::sim::integrator::drive_loop;
         use crate::sim::vehicle::{STATE_LEN, VehicleOde};
         let v = builtin::articulated_inspection();
-        let s = crate::sim::scenario::builtin::case(2, &v).unwrap();
+        let s = crate::input::builtin::case(2, &v);
         let i = &s.initial;
         let y0 = SVector::from([
             i.phi_b_rad,

@@ -1178,7 +1178,7 @@ mod tests {
         // eq 23 is written a second time, apart from this module, for the report's comparison
         // (report::paper000::eq23, from the shipped model's masses and l3): its first row less
         // the weights is this left-hand side at the model's operating point
-        let c = crate::model::file::builtin::trttr_demining();
+        let c = crate::input::builtin::trttr_demining();
         let point = c.operating_point.clone().expect("shipped with one");
         let weights = c.modules.iter().map(|m| m.body.mass_kg).sum::<f64>() * crate::report::paper000::PAPER_G;
         let row = crate::report::paper000::eq23(&c, &point)[0] - weights;

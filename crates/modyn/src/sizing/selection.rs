@@ -549,8 +549,9 @@ fn inertia_ratio(motor: &Motor, load_kg_m2: f64, max_ratio: f64) -> Check {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sizing::catalogue::{parse, rpm_to_rad_s};
-    use crate::source::SourceFile;
+    use crate::input::SourceFile;
+    use crate::input::catalogue::parse;
+    use crate::sizing::catalogue::rpm_to_rad_s;
 
     /// Two servos of equal mass: A rated 2 N·m at 1000 rpm, B rated 3 N·m at 1000 rpm.
     fn two() -> Catalogue {

@@ -50,7 +50,7 @@
 use std::f64::consts::FRAC_PI_2;
 
 use crate::model::Vehicle;
-pub use crate::model::traction::{DrivenWheels, TractionSetup, WallPress};
+pub use crate::model::wall_press::{DrivenWheels, TractionSetup, WallPress};
 
 /// Standard acceleration of gravity g_n [m/s²] (CGPM 1901; ISO 80000-3).
 pub const STANDARD_GRAVITY_M_S2: f64 = 9.80665;
@@ -1031,7 +1031,7 @@ mod tests {
     /// The shipped model's placeholder press (k = 4000 N/m, x = 0.02 m, L1 = 0.04 m, L2 = 0.06 m,
     /// α = 30°, β = 40°, μ_s = 0.1).
     fn press() -> WallPress {
-        crate::model::file::builtin::articulated_inspection().wall_press.expect("the shipped model has one")
+        crate::input::builtin::articulated_inspection().wall_press.expect("the shipped model has one")
     }
 
     fn robot() -> TractionRobot {
@@ -1158,7 +1158,7 @@ mod tests {
 
     #[test]
     fn from_vehicle_takes_module_masses_with_wheels() {
-        let v = crate::model::file::builtin::articulated_inspection();
+        let v = crate::input::builtin::articulated_inspection();
         let r = TractionRobot::from_vehicle(&v);
         assert_eq!((r.mass_kg(), r.wheel_radius_m, r.wheels_per_module), (9.0, 0.05, 4));
         r.validate().unwrap();

@@ -16,7 +16,7 @@
 //!
 //! ```
 //! use modyn::symbolic::{derive_chain, format_poly, Notation};
-//! let chain = modyn::model::file::builtin::chain("pendulum.toml").unwrap();
+//! let chain = modyn::input::builtin::chain("pendulum.toml").unwrap();
 //! let eq = derive_chain(&chain).unwrap();
 //! // M = I_zz + m l² (the bob at lc_q_y = −0.5 m below the joint)
 //! assert_eq!(format_poly(&eq.mass[0][0], &eq.symbols, Notation::Text), "m_q lc_q_y^2 + I_q_zz");

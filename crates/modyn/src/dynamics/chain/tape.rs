@@ -321,7 +321,8 @@ fn lanes3(a: [f64; LANES], b: [f64; LANES], c: [f64; LANES], f: impl Fn(f64, f64
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{Model, load};
+    use crate::input::model::load;
+    use crate::model::Model;
     use crate::samples::{SplitMix64, serial_chain};
 
     fn shipped(name: &str) -> Chain {

@@ -4,9 +4,9 @@
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::file::{Expect, checked};
-use super::traction::{DrivenWheels, TractionSetup, WallPress};
-use crate::source::{InputError, SourceFile};
+use super::source::{InputError, SourceFile};
+use super::values::{Expect, checked};
+use crate::model::{DrivenWheels, TractionSetup, WallPress};
 
 /// `[wall_press]` as written.
 #[derive(Deserialize)]
@@ -146,9 +146,10 @@ pub(crate) fn traction(source: &SourceFile, file: &TractionFile) -> Result<Tract
 
 #[cfg(test)]
 mod tests {
-    use crate::model::file::{Model, builtin, parse};
-    use crate::model::{DrivenWheels, TractionSetup, WallPress};
-    use crate::source::{InputError, SourceFile};
+    use crate::input::builtin;
+    use crate::input::model::parse;
+    use crate::input::{InputError, SourceFile};
+    use crate::model::{DrivenWheels, Model, TractionSetup, WallPress};
 
     fn parse_shipped_with(from: &str, to: &str) -> Result<Model, InputError> {
         let text = builtin::ARTICULATED_INSPECTION.replacen(from, to, 1);

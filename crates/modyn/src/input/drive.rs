@@ -5,10 +5,10 @@
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::chain::JointKind;
-use super::drive::{Drive, EndFixity, STEEL_DENSITY_KG_M3, STEEL_YOUNGS_MODULUS_PA, ScrewGeometry, VendorData};
-use super::file::{Expect, checked};
-use crate::source::{InputError, SourceFile};
+use super::source::{InputError, SourceFile};
+use super::values::{Expect, checked};
+use crate::model::JointKind;
+use crate::model::drive::{Drive, EndFixity, STEEL_DENSITY_KG_M3, STEEL_YOUNGS_MODULUS_PA, ScrewGeometry, VendorData};
 
 /// `[modules.drive]` as written.
 #[derive(Deserialize)]

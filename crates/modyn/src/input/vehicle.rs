@@ -1,0 +1,110 @@
+//! Vehicle files (`kind = "center-articulated"`, seed 001's robot): schema and validation.
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use super::model::Warning;
+use super::source::{InputError, SourceFile};
+use super::traction::{TractionFile, WallPressFile, traction, wall_press};
+use super::values::{Expect, checked, file_stem};
+use crate::model::{Module, Vehicle, WheelEnergy, Wheels};
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct VehicleFile {
+    #[allow(dead_code)] // checked by `parse` before this schema is used
+    kind: String,
+    name: Option<String>,
+    #[allow(dead_code)] // free text for the reader of the file
+    description: Option<String>,
+    wheel_energy: Option<WheelEnergy>,
+    base: ModuleFile,
+    trailer: ModuleFile,
+    wheels: WheelsFile,
+    wall_press: Option<WallPressFile>,
+    traction: Option<TractionFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ModuleFile {
+    mass_kg: Spanned<f64>,
+    yaw_inertia_kg_m2: Spanned<f64>,
+    joint_to_axle_m: Spanned<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct WheelsFile {
+    radius_m: Spanned<f64>,
+    mass_kg: Spanned<f64>,
+    spin_inertia_kg_m2: Spanned<f64>,
+    count_per_module: Spanned<i64>,
+}
+
+/// Validates a vehicle file.
+pub(crate) fn parse(source: &SourceFile) -> Result<(Vehicle, Vec<Warning>), InputError> {
+    let file: VehicleFile = source.parse()?;
+    let module = |name: &str, m: &ModuleFile| -> Result<Module, InputError> {
+        Ok(Module {
+            mass_kg: checked(source, &format!("{name}.mass_kg"), "mass [kg]", &m.mass_kg, Expect::Positive)?,
+            yaw_inertia_kg_m2: checked(
+                source,
+                &format!("{name}.yaw_inertia_kg_m2"),
+                "moment of inertia [kg·m²]",
+                &m.yaw_inertia_kg_m2,
+                Expect::NonNegative,
+            )?,
+            joint_to_axle_m: checked(
+                source,
+                &format!("{name}.joint_to_axle_m"),
+                "length [m]",
+                &m.joint_to_axle_m,
+                Expect::Positive,
+            )?,
+        })
+    };
+    let base = module("base", &file.base)?;
+    let trailer = module("trailer", &file.trailer)?;
+    let w = &file.wheels;
+    let count = *w.count_per_module.get_ref();
+    if !(1..=64).contains(&count) {
+        return Err(source.value_error(
+            w.count_per_module.span(),
+            "wheels.count_per_module",
+            "expected a whole number of wheels per module between 1 and 64",
+        ));
+    }
+    let wheels = Wheels {
+        radius_m: checked(source, "wheels.radius_m", "radius [m]", &w.radius_m, Expect::Positive)?,
+        mass_kg: checked(source, "wheels.mass_kg", "mass [kg]", &w.mass_kg, Expect::Positive)?,
+        spin_inertia_kg_m2: checked(
+            source,
+            "wheels.spin_inertia_kg_m2",
+            "moment of inertia [kg·m²]",
+            &w.spin_inertia_kg_m2,
+            Expect::NonNegative,
+        )?,
+        count_per_module: count as u32,
+    };
+    let mut warnings = Vec::new();
+    // A wheel of mass m and radius r has I ≤ m r² (all mass on the rim).
+    let rim = wheels.mass_kg * wheels.radius_m.powi(2);
+    if wheels.spin_inertia_kg_m2 > rim {
+        warnings.push(Warning(format!(
+            "wheels.spin_inertia_kg_m2 = {} exceeds m r² = {rim:.3e} kg·m², the most a wheel of {} kg and \
+             radius {} m can have; physical only if it includes the reflected inertia of the drive",
+            wheels.spin_inertia_kg_m2, wheels.mass_kg, wheels.radius_m
+        )));
+    }
+    let vehicle = Vehicle {
+        name: file.name.unwrap_or_else(|| file_stem(source, "model")),
+        base,
+        trailer,
+        wheels,
+        wheel_energy: file.wheel_energy.unwrap_or(WheelEnergy::Inertia),
+        wall_press: file.wall_press.as_ref().map(|w| wall_press(source, w)).transpose()?,
+        traction: file.traction.as_ref().map(|t| traction(source, t)).transpose()?,
+    };
+    Ok((vehicle, warnings))
+}
