@@ -45,7 +45,7 @@ fn check_reports_every_kind_of_bad_model_clearly() {
         (
             "syntax",
             good.replace("mass_kg = 4.5", "mass_kg = = 4.5"),
-            &[":14:11:", "base.mass_kg", "14 | mass_kg = = 4.5"],
+            &[":14:11:", "extra `=`", "14 | mass_kg = = 4.5", "\n       |           ^"],
         ),
         ("unknown", good.replace("[wheels]", "[wheels]\nradius_mm = 50"), &[":", "wheels.radius_mm", "unknown field"]),
         ("missing", good.replace("radius_m = 0.05", ""), &["wheels", "missing field `radius_m`"]),

@@ -1,9 +1,10 @@
 //! TOML input files and the positions in them, so that every complaint about an input names
-//! the file, the line, the key and the value.
+//! the file, the line, the column, the key path and the value.
 //!
-//! Deserialization uses serde with [`toml::Spanned`] fields; a span (byte range) becomes a
-//! [`Location`] here. Hand-written because the `toml` crate reports spans but not the dotted
-//! key a span belongs to, which is what a user needs to find the mistake.
+//! A file is parsed by `toml` and deserialized through `serde_path_to_error`, which tracks the
+//! key path (`modules[1].drive.lead_m`) of whatever the schema refuses; `toml` gives the byte
+//! span, which becomes a [`Location`] here. Validation after deserialization reads spans from
+//! [`toml::Spanned`] fields and names its keys itself ([`SourceFile::value_error`]).
 
 use std::fmt;
 use std::ops::Range;
@@ -27,8 +28,11 @@ pub struct Location {
     pub line: usize,
     /// 1-based column (in characters).
     pub column: usize,
-    /// The text of that line, for the message.
+    /// The text of that line, for the message: the whole line, or a window of it around the
+    /// column with `…` where it was cut (a file of one 5 MB line is echoed as ~120 characters).
     pub line_text: String,
+    /// The column within `line_text` (1-based, in characters), for the caret under it.
+    pub excerpt_column: usize,
 }
 
 impl fmt::Display for Location {
@@ -59,7 +63,9 @@ impl fmt::Display for InputError {
             _ => {}
         }
         write!(f, "{}", self.message)?;
-        write!(f, "\n  {:>4} | {}", self.location.line, self.location.line_text)
+        let loc = &self.location;
+        write!(f, "\n  {:>4} | {}", loc.line, loc.line_text)?;
+        write!(f, "\n       | {:>width$}", "^", width = loc.excerpt_column)
     }
 }
 
@@ -140,22 +146,25 @@ impl SourceFile {
 
     /// The location of byte offset `offset`.
     pub fn location(&self, offset: usize) -> Location {
-        let offset = offset.min(self.text.len());
+        let mut offset = offset.min(self.text.len());
+        while !self.text.is_char_boundary(offset) {
+            offset -= 1;
+        }
         let before = &self.text[..offset];
         let line = before.matches('\n').count() + 1;
         let line_start = before.rfind('\n').map_or(0, |i| i + 1);
         let line_end = self.text[line_start..].find('\n').map_or(self.text.len(), |i| line_start + i);
-        Location {
-            file: self.path.clone(),
-            line,
-            column: self.text[line_start..offset].chars().count() + 1,
-            line_text: self.text[line_start..line_end].trim_end().to_string(),
-        }
+        let column = self.text[line_start..offset].chars().count() + 1;
+        let (line_text, excerpt_column) = excerpt(self.text[line_start..line_end].trim_end(), column);
+        Location { file: self.path.clone(), line, column, line_text, excerpt_column }
     }
 
-    /// Deserializes the whole file, turning a TOML or schema error into an [`InputError`].
+    /// Deserializes the whole file, turning a TOML or schema error into an [`InputError`]: a
+    /// syntax error at its line and column, a schema error also with the key path
+    /// `serde_path_to_error` tracked to it and the value written there.
     pub fn parse<T: serde::de::DeserializeOwned>(&self) -> Result<T, InputError> {
-        toml::from_str(&self.text).map_err(|e| self.toml_error(&e))
+        let document = toml::de::Deserializer::parse(&self.text).map_err(|e| self.toml_error(&e, None))?;
+        serde_path_to_error::deserialize(document).map_err(|e| self.toml_error(e.inner(), Some(e.path())))
     }
 
     /// An error about the value at `span`, under the dotted key `key`.
@@ -178,85 +187,44 @@ impl SourceFile {
         }
     }
 
-    fn toml_error(&self, e: &toml::de::Error) -> InputError {
-        let offset = e.span().map_or(0, |s| s.start);
-        let location = self.location(offset);
-        // a missing key is reported at its table: name the table, not whatever key is on that
-        // line; one missing from the top level comes with an empty span at the file's start
-        let missing = e.message().starts_with("missing field");
-        let top_level = missing && e.span().is_some_and(|s| s.is_empty());
-        let key = if top_level {
-            None
-        } else if missing && location.line_text.trim().starts_with('[') {
-            let line_start = self.text[..offset.min(self.text.len())].rfind('\n').map_or(0, |i| i + 1);
-            Some(self.table_name(line_start))
-        } else {
-            self.key_at_line(offset)
-        };
-        // The value is the rest of the line after `=`, if the error points into an assignment.
-        let value = location
-            .line_text
-            .split_once('=')
-            .filter(|_| e.message().starts_with("invalid") || e.message().contains("expected"))
-            .map(|(_, v)| v.split('#').next().unwrap_or("").trim().to_string())
-            .filter(|v| !v.is_empty());
+    fn toml_error(&self, e: &toml::de::Error, path: Option<&serde_path_to_error::Path>) -> InputError {
+        let span = e.span().unwrap_or(0..0);
+        // `toml::Spanned` fields add a segment of their own to the path
+        let key = path.map(|p| p.to_string().replace(".$__serde_spanned_private_value", "")).filter(|k| k != ".");
         let message = plain_types(e.message().trim());
-        let message = if top_level { format!("{message} at the top level of the file") } else { message };
-        InputError { location, key, value, message }
-    }
-
-    /// The dotted key whose assignment is on the line containing `offset`, or the table header
-    /// above it.
-    fn key_at_line(&self, offset: usize) -> Option<String> {
-        let offset = offset.min(self.text.len());
-        let line_start = self.text[..offset].rfind('\n').map_or(0, |i| i + 1);
-        let line = self.text[line_start..].lines().next().unwrap_or("").trim();
-        if line.starts_with('[') {
-            return Some(self.table_name(line_start));
-        }
-        let mut table = None;
-        let mut pos = 0;
-        for l in self.text[..line_start].split_inclusive('\n') {
-            if l.trim_start().starts_with('[') {
-                table = Some(pos);
-            }
-            pos += l.len();
-        }
-        let table = table.map(|start| self.table_name(start));
-        let key = line.split_once('=').map(|(k, _)| k.trim().trim_matches('"').to_string());
-        match (table, key) {
-            (Some(t), Some(k)) => Some(format!("{t}.{k}")),
-            (None, Some(k)) => Some(k),
-            (t, None) => t,
-        }
-    }
-
-    /// The dotted name of the table whose header is the line starting at byte `start`:
-    /// `[a.b]  # comment` -> `a.b`; for an array of tables, `[[modules]]` -> `modules[i]`, where
-    /// i counts (from 0) the same headers before it.
-    fn table_name(&self, start: usize) -> String {
-        let header = |l: &str| l.split('#').next().unwrap_or("").trim().to_string();
-        let name = |h: &str| h.trim_matches(['[', ']']).trim().to_string();
-        let this = header(self.text[start..].lines().next().unwrap_or(""));
-        let full = name(&this);
-        // `[[a]]` headers before this one, by name: `[[a]]` opens element a[count], and a plain
-        // `[a.b]` belongs to the last element opened, a[count − 1]
-        let arrays_before = |array: &str| {
-            self.text[..start].lines().map(header).filter(|h| h.starts_with("[[") && name(h) == array).count()
+        let refused_value =
+            message.starts_with("invalid") || (message.contains("expected") && !message.starts_with("unknown field"));
+        let value = (refused_value && !span.is_empty())
+            .then(|| self.text.get(span.clone()).map(|v| excerpt(v.trim(), 1).0))
+            .flatten()
+            .filter(|v| !v.is_empty());
+        // a field missing from the top level comes with the whole file's span
+        let message = if path.is_some() && key.is_none() && message.starts_with("missing field") {
+            format!("{message} at the top level of the file")
+        } else {
+            message
         };
-        if this.starts_with("[[") {
-            return format!("{full}[{}]", arrays_before(&full));
-        }
-        let parts: Vec<&str> = full.split('.').map(str::trim).collect();
-        for cut in (1..parts.len()).rev() {
-            let array = parts[..cut].join(".");
-            let count = arrays_before(&array);
-            if count > 0 {
-                return format!("{array}[{}].{}", count - 1, parts[cut..].join("."));
-            }
-        }
-        full
+        InputError { location: self.location(span.start), key, value, message }
     }
+}
+
+/// Characters of a line echoed before the column, and after it, at most.
+const ECHO_BEFORE: usize = 40;
+const ECHO_AFTER: usize = 80;
+
+/// `line`, or the window of it around `column` (1-based, in characters) with `…` where it was
+/// cut; and the column within what is returned.
+fn excerpt(line: &str, column: usize) -> (String, usize) {
+    let count = line.chars().count();
+    if count <= ECHO_BEFORE + ECHO_AFTER {
+        return (line.to_string(), column);
+    }
+    let first = column.saturating_sub(1).saturating_sub(ECHO_BEFORE);
+    let last = (column - 1 + ECHO_AFTER).min(count);
+    let window: String = line.chars().skip(first).take(last - first).collect();
+    let lead = if first > 0 { "…" } else { "" };
+    let tail = if last < count { "…" } else { "" };
+    (format!("{lead}{window}{tail}"), column - first + usize::from(first > 0))
 }
 
 #[cfg(test)]
@@ -325,15 +293,66 @@ mod tests {
         x: Pair,
     }
 
-    /// `[modules.drive]` after the second `[[modules]]` is `modules[1].drive`.
+    #[derive(Debug, serde::Deserialize)]
+    #[serde(deny_unknown_fields)]
+    #[allow(dead_code)]
+    struct Modules {
+        modules: Vec<Module>,
+    }
+
+    #[derive(Debug, serde::Deserialize)]
+    #[serde(deny_unknown_fields)]
+    #[allow(dead_code)]
+    struct Module {
+        a: toml::Spanned<f64>,
+        drive: Option<Drive>,
+    }
+
+    #[derive(Debug, serde::Deserialize)]
+    #[serde(deny_unknown_fields)]
+    #[allow(dead_code)]
+    struct Drive {
+        lead_m: f64,
+    }
+
+    /// `[modules.drive]` after the second `[[modules]]` is `modules[1].drive`, for a refused
+    /// value and for an unknown key; a `Spanned` field adds nothing to the path.
     #[test]
-    fn a_subtable_of_an_array_element_is_named_with_its_index() {
-        let s =
-            SourceFile::from_text("m.toml", "[[modules]]\na = 1\n[[modules]]\na = 2\n[modules.drive]\nlead_m = 1\n");
-        assert_eq!(s.key_at_line(s.text.find("lead_m").unwrap()).as_deref(), Some("modules[1].drive.lead_m"));
-        assert_eq!(s.key_at_line(s.text.find("a = 2").unwrap()).as_deref(), Some("modules[1].a"));
-        let s = SourceFile::from_text("m.toml", "[wall_press]\nk = 1\n");
-        assert_eq!(s.key_at_line(s.text.find("k = 1").unwrap()).as_deref(), Some("wall_press.k"));
+    fn key_paths_name_array_elements_by_index() {
+        let two = "[[modules]]\na = 1\n[[modules]]\na = 2\n[modules.drive]\n";
+        let e = SourceFile::from_text("m.toml", format!("{two}lead_m = \"x\"\n")).parse::<Modules>().unwrap_err();
+        assert_eq!(
+            (e.key.as_deref(), e.value.as_deref(), e.location.line),
+            (Some("modules[1].drive.lead_m"), Some("\"x\""), 6)
+        );
+        let e = SourceFile::from_text("m.toml", format!("{two}lead = 1\n")).parse::<Modules>().unwrap_err();
+        assert_eq!((e.key.as_deref(), e.value.as_deref()), (Some("modules[1].drive.lead"), None), "{e}");
+        assert!(e.message.contains("unknown field `lead`"), "{e}");
+        let e = SourceFile::from_text("m.toml", "[[modules]]\na = true\n").parse::<Modules>().unwrap_err();
+        assert_eq!((e.key.as_deref(), e.value.as_deref()), (Some("modules[0].a"), Some("true")), "{e}");
+    }
+
+    /// A syntax error is reported at its line and column with the line echoed, cut to a window
+    /// around the column when the line is long, and a caret under the column.
+    #[test]
+    fn syntax_errors_echo_a_window_of_their_line() {
+        let e = SourceFile::from_text("m.toml", "[b]\nmass_kg = = 1\n").parse::<Modules>().unwrap_err();
+        assert_eq!((e.location.line, e.location.column, e.key.as_deref()), (2, 11, None), "{e}");
+        assert!(e.to_string().ends_with("   2 | mass_kg = = 1\n       |           ^"), "{e}");
+        let long = format!("x = [{}oops]\n", "1, ".repeat(2_000_000));
+        let e = SourceFile::from_text("big.toml", long).parse::<Modules>().unwrap_err();
+        let shown = e.to_string();
+        assert!(
+            shown.len() < 400 && e.location.column > 6_000_000,
+            "{} bytes: {}",
+            shown.len(),
+            &shown[..400.min(shown.len())]
+        );
+        assert!(e.location.line_text.starts_with('…') && e.location.line_text.contains("oops"), "{e}");
+        let caret = shown.lines().last().unwrap();
+        let echoed = shown.lines().nth_back(1).unwrap();
+        let at = caret.chars().count() - 1;
+        assert_eq!(echoed.chars().nth(at), Some('o'), "the caret sits under `oops`:\n{echoed}\n{caret}");
     }
 
     #[test]
@@ -355,15 +374,5 @@ mod tests {
         let loc = s.location(off);
         assert_eq!((loc.line, loc.column), (3, 11));
         assert_eq!(loc.line_text, "mass_kg = -2");
-        assert_eq!(s.key_at_line(off).as_deref(), Some("b.mass_kg"));
-    }
-
-    #[test]
-    fn arrays_of_tables_are_named_with_their_index() {
-        let s = SourceFile::from_text("m.toml", "a = 1\n[[m]]\nx = 1\n[[m]]  # second\nx = 2\n[t]\ny = 3\n");
-        assert_eq!(s.key_at_line(s.text.find("x = 1").unwrap()).as_deref(), Some("m[0].x"));
-        assert_eq!(s.key_at_line(s.text.find("x = 2").unwrap()).as_deref(), Some("m[1].x"));
-        assert_eq!(s.key_at_line(s.text.find("[[m]]  #").unwrap()).as_deref(), Some("m[1]"));
-        assert_eq!(s.key_at_line(s.text.find("y = 3").unwrap()).as_deref(), Some("t.y"));
     }
 }
