@@ -2,13 +2,10 @@
 //! for serial chains and inverse dynamics along them.
 
 pub mod chain;
-pub mod dop853;
-pub mod dopri5;
 pub mod inputs;
 pub mod integrator;
 pub mod inverse;
 pub mod sampling;
 pub mod scenario;
-mod step_control;
 pub mod task;
 pub mod vehicle;
