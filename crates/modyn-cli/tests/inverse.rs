@@ -10,9 +10,9 @@ use modyn::input::SourceFile;
 use modyn::input::builtin;
 use modyn::model::Chain;
 use modyn::model::ChainModel;
-use modyn::sim::inverse::{InverseError, InverseRun, TaskForces, inverse};
+use modyn::motion::inverse::{InverseError, InverseRun, TaskForces, inverse};
+use modyn::motion::laws::Task;
 use modyn::sim::sampling::SamplingError;
-use modyn::sim::task::Task;
 
 const G: f64 = 9.81;
 

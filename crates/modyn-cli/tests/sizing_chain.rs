@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 use modyn::input::builtin;
 use modyn::model::ChainModel;
 use modyn::model::drive::Drive;
-use modyn::sim::inverse::inverse;
+use modyn::motion::inverse::inverse;
 use modyn::sizing::chain::{drives_along, guide_friction_n, screw_at_state, select_at_state};
 use modyn::sizing::selection::Limits;
 
@@ -19,7 +19,7 @@ fn rel(a: f64, b: f64) -> f64 {
 const TOL: f64 = 1e-12;
 
 /// Inverse dynamics of `chain` along `tasks/trttr-demining.toml`, every 10 ms.
-fn shipped_task_run(chain: &modyn::model::Chain) -> modyn::sim::inverse::InverseRun {
+fn shipped_task_run(chain: &modyn::model::Chain) -> modyn::motion::inverse::InverseRun {
     let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../..")).join("tasks/trttr-demining.toml");
     inverse(&ChainModel::compile(chain), &modyn::input::task::load(&path, chain).unwrap(), 0.01).unwrap()
 }
@@ -108,7 +108,7 @@ fn without_losses(guides_and_shaft: bool) -> modyn::model::Chain {
 }
 
 /// max_s |F v| of module `i` along `run`: the scale of its power [W].
-fn power_scale(run: &modyn::sim::inverse::InverseRun, i: usize) -> f64 {
+fn power_scale(run: &modyn::motion::inverse::InverseRun, i: usize) -> f64 {
     let m = &run.modules[i];
     m.force.iter().zip(&m.velocity).map(|(f, v)| (f * v).abs()).fold(0.0, f64::max)
 }

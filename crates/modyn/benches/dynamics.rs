@@ -19,8 +19,8 @@ use modyn::dynamics::chain::{
     Workspace, bias, coriolis_matrix, crba, forward, gravity, kinetic_energy, potential_energy, rnea,
 };
 use modyn::model::{Chain, ChainModel, JointKind, Model};
+use modyn::motion::inverse::{TaskForces, inverse};
 use modyn::samples::SplitMix64;
-use modyn::sim::inverse::{TaskForces, inverse};
 
 struct Samples {
     q: Vec<Vec<f64>>,

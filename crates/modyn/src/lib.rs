@@ -50,6 +50,7 @@ pub mod input;
 pub mod io;
 pub mod math;
 pub mod model;
+pub mod motion;
 pub mod report;
 pub mod samples;
 pub mod sim;

@@ -10,8 +10,8 @@ use modyn::input::SourceFile;
 use modyn::input::builtin;
 use modyn::input::builtin::case;
 use modyn::model::ChainModel;
+use modyn::motion::inverse::inverse;
 use modyn::sim::integrator::{Dopri5, Integrator, NoEvent};
-use modyn::sim::inverse::inverse;
 use modyn::sim::vehicle::VehicleOde;
 use nalgebra::SVector;
 

@@ -8,9 +8,9 @@ use clap::ValueEnum;
 use super::UserError;
 use modyn::model::ChainModel;
 use modyn::model::Model;
+use modyn::motion::inverse::inverse;
 use modyn::report::inverse::{plot_paths, run_csv, run_json, summary_text, write_plots};
 use modyn::report::plot::png_path;
-use modyn::sim::inverse::inverse;
 use modyn::sim::sampling::DEFAULT_SAMPLE_DT_S;
 
 /// Output format of `modyn inverse`.

@@ -220,7 +220,7 @@ pub fn exit_code_for(err: &anyhow::Error) -> ExitCode {
             || e.is::<modyn::sim::chain::ChainSimError>()
             || e.is::<modyn::dynamics::vehicle::Singular>()
             || e.is::<modyn::io::OutputError>()
-            || e.is::<modyn::sim::inverse::InverseError>()
+            || e.is::<modyn::motion::inverse::InverseError>()
             || e.is::<modyn::symbolic::SymbolicError>()
             // the report's other failures are the built-in models' (bugs); its output is the user's
             || e.downcast_ref::<modyn::report::vehicle::ReportError>()

@@ -5,8 +5,8 @@
 
 use super::source::SourceFile;
 use crate::model::{Chain, Model, Vehicle};
+use crate::motion::laws::Task;
 use crate::sim::scenario::Scenario;
-use crate::sim::task::Task;
 use crate::sizing::catalogue::Catalogue;
 
 /// `models/articulated-inspection.toml`: seed 001's robot with the paper's parameters.

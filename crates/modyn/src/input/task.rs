@@ -28,7 +28,7 @@ use toml::Spanned;
 use super::source::{InputError, LoadError, SourceFile};
 use super::values::{Expect, checked};
 use crate::model::Chain;
-use crate::sim::task::{Law, Motion, Task};
+use crate::motion::laws::{Law, Motion, Task};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]

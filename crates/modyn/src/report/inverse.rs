@@ -4,8 +4,8 @@ use std::path::{Path, PathBuf};
 
 use super::plot::{Figure, Panel, PlotError, Series, write_svg_and_png};
 use crate::model::{Chain, JointKind};
-use crate::sim::inverse::{InverseRun, ModuleRun};
-use crate::sim::task::Task;
+use crate::motion::inverse::{InverseRun, ModuleRun};
+use crate::motion::laws::Task;
 
 /// Unit suffixes of a module's columns: (position, velocity, acceleration, force).
 fn suffixes(kind: JointKind) -> [&'static str; 4] {

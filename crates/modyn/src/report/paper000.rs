@@ -12,7 +12,7 @@ use crate::dynamics::chain::{Workspace, rnea};
 use crate::input::SourceFile;
 use crate::input::builtin::TASKS;
 use crate::model::{Chain, ChainModel, ChainState, JointKind};
-use crate::sim::inverse::inverse;
+use crate::motion::inverse::inverse;
 use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
 
 /// g in the paper's P_i = m_i g (eq 30: "g = 9.8 m/s2") [m/s²].

@@ -12,7 +12,7 @@ use crate::input::SourceFile;
 use crate::input::builtin::TASKS;
 use crate::model::drive::Drive;
 use crate::model::{Chain, ChainModel, ChainState};
-use crate::sim::inverse::{InverseRun, inverse};
+use crate::motion::inverse::{InverseRun, inverse};
 use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
 use crate::sizing::ball_screw::paper000;
 use crate::sizing::catalogue::{Catalogue, Motor, rad_s_to_rpm};

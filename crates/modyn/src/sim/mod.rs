@@ -1,11 +1,9 @@
-//! Simulation: integrators, input programs, scenarios and the vehicle's simulator; motion tasks
-//! for serial chains and inverse dynamics along them.
+//! Simulation: the integrators, input programs, scenarios, and the simulators of the vehicle
+//! and of serial chains.
 
 pub mod chain;
 pub mod inputs;
 pub mod integrator;
-pub mod inverse;
 pub mod sampling;
 pub mod scenario;
-pub mod task;
 pub mod vehicle;

@@ -21,7 +21,7 @@ use super::transmission::Transmission;
 use crate::dynamics::chain::{Workspace, crba, rnea};
 use crate::model::drive::Drive;
 use crate::model::{Chain, ChainModel, ChainState};
-use crate::sim::inverse::InverseRun;
+use crate::motion::inverse::InverseRun;
 
 /// Load factor f_w on a screw's mean load: 1.2, the top of "smooth operation" and the bottom of
 /// "normal" (Wanyu's table, research notes 1.2) — a motion task without shocks [-].

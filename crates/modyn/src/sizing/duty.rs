@@ -3,7 +3,7 @@
 //!
 //! A load is sampled as (t [s], effort [N·m | N], speed [rad/s | m/s]); the effort is what the
 //! load needs, its own inertial part (m a, J α) included — e.g. the generalized force of
-//! [`crate::sim::inverse`]. Each sample is reflected through a [`Transmission`] (motoring or
+//! [`crate::motion::inverse`]. Each sample is reflected through a [`Transmission`] (motoring or
 //! back-driven) to a motor sample (t, T, ω). Between samples, T(t) and ω(t) are the straight
 //! lines through them (the *linear interpolant*); every figure below is the exact value for that
 //! interpolant, with nothing sampled again:

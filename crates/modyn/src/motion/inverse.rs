@@ -37,31 +37,15 @@
 
 use crate::dynamics::chain::tape::{InverseTape, LANES};
 use crate::dynamics::chain::{Workspace, kinetic_energy, potential_energy, rnea};
+use crate::math::quadrature::{Node, integral, lobatto6, root_mean_square};
+use crate::math::roots::illinois;
 use crate::model::{Chain, ChainModel, JointKind};
 
-use super::sampling::{SamplingError, sample_capacity};
-use super::task::{Task, TaskProfile};
+use super::laws::{Task, TaskProfile};
+use crate::sim::sampling::{SamplingError, sample_capacity};
 
 /// Quadrature pieces are at most `duration_s / MIN_PIECES` long.
 pub const MIN_PIECES: usize = 200;
-
-/// 6-point Gauss–Lobatto nodes on [−1, 1] and weights (ends included).
-const LOBATTO_NODES: [f64; 6] = [
-    -1.0,
-    -0.765_055_323_929_464_7, // −√(1/3 + 2√7/21)
-    -0.285_231_516_480_645_1, // −√(1/3 − 2√7/21)
-    0.285_231_516_480_645_1,
-    0.765_055_323_929_464_7,
-    1.0,
-];
-const LOBATTO_WEIGHTS: [f64; 6] = [
-    1.0 / 15.0,
-    0.378_474_956_297_847,   // (14 − √7)/30
-    0.554_858_377_035_486_4, // (14 + √7)/30
-    0.554_858_377_035_486_4,
-    0.378_474_956_297_847,
-    1.0 / 15.0,
-];
 
 /// One module's time series (one value per sample) and totals.
 #[derive(Debug, Clone, PartialEq)]
@@ -80,8 +64,33 @@ pub struct ModuleRun {
     pub force: Vec<f64>,
     /// Mechanical power τ q̇ [W].
     pub power: Vec<f64>,
+    /// The load at the nodes the totals are integrated over: every integral of a function of
+    /// (τ, q̇, q̈) along the task — the work, the RMS force, a motor's RMS torque through its
+    /// transmission — is Σ weight · f at these nodes, exact for such functions on the task's
+    /// pieces (which are cut where this module's power changes sign).
+    pub quadrature: Vec<LoadNode>,
     /// Totals over the task.
     pub summary: ModuleSummary,
+}
+
+/// A drive's load at one quadrature node.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoadNode {
+    /// Time and weight.
+    pub node: Node,
+    /// τ [N | N·m].
+    pub force: f64,
+    /// q̇ [m/s | rad/s].
+    pub speed: f64,
+    /// q̈ [m/s² | rad/s²].
+    pub acceleration: f64,
+}
+
+impl LoadNode {
+    /// τ q̇ [W].
+    pub fn power_w(&self) -> f64 {
+        self.force * self.speed
+    }
 }
 
 /// One module's totals over the task.
@@ -179,79 +188,37 @@ impl Evaluator<'_> {
         self.ws.tau[i] * self.qd[i]
     }
 
-    /// Module i's power at t (closed forms of `probe`'s piece).
-    fn power_at(&mut self, i: usize, t: f64, probe: f64) -> f64 {
-        self.at(t, probe);
-        self.power(i)
-    }
-
     /// σ τ_i(t), or P_i(t) if σ = 0: positive exactly where P_i is, if q̇_i has the sign σ.
     fn sign_function(&mut self, i: usize, sigma: f64, t: f64, probe: f64) -> f64 {
         self.at(t, probe);
         if sigma == 0.0 { self.power(i) } else { sigma * self.ws.tau[i] }
     }
 
-    /// ∫ P_i dt over [a, b] by the 6-point Lobatto rule.
-    fn power_integral(&mut self, i: usize, a: f64, b: f64, probe: f64) -> f64 {
-        let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
-        let mut sum = 0.0;
-        for (x, w) in LOBATTO_NODES.iter().zip(LOBATTO_WEIGHTS) {
-            sum += w * self.power_at(i, mid + half * x, probe);
-        }
-        sum * half
+    /// A zero of g(t) = σ τ_i(t) (σ = ±1), or of P_i(t) if σ = 0, in [a, b], where g(a) = ga
+    /// and g(b) = gb have opposite signs, to about 1e-13 of the bracket.
+    fn sign_root(&mut self, i: usize, sigma: f64, bracket: [f64; 2], values: [f64; 2], probe: f64) -> f64 {
+        let tol = 1e-13 * (bracket[1] - bracket[0]);
+        illinois(|t| self.sign_function(i, sigma, t, probe), bracket, values, tol)
     }
 
-    /// A zero of g(t) = σ τ_i(t) (σ = ±1), or of P_i(t) if σ = 0, in [a, b], where g(a) = pa and
-    /// g(b) = pb have opposite signs, by
-    /// regula falsi with the Illinois modification (superlinear, and the bracket always
-    /// shrinks), to about 1e-13 of the bracket.
-    fn sign_root(
-        &mut self,
-        i: usize,
-        sigma: f64,
-        [mut a, mut b]: [f64; 2],
-        [mut pa, mut pb]: [f64; 2],
-        probe: f64,
-    ) -> f64 {
-        let tol = 1e-13 * (b - a);
-        let mut side = 0i8;
-        let mut c = a;
-        for _ in 0..100 {
-            c = (a * pb - b * pa) / (pb - pa);
-            if !(c > a && c < b) {
-                c = 0.5 * (a + b);
-            }
-            let pc = self.sign_function(i, sigma, c, probe);
-            if pc == 0.0 || b - a <= tol {
-                break;
-            }
-            if (pc > 0.0) == (pb > 0.0) {
-                (b, pb) = (c, pc);
-                if side == -1 {
-                    pa *= 0.5;
-                }
-                side = -1;
-            } else {
-                (a, pa) = (c, pc);
-                if side == 1 {
-                    pb *= 0.5;
-                }
-                side = 1;
-            }
-            if (c - a).min(b - c) <= tol {
-                break;
-            }
-        }
-        c
+    /// Module i's load at `node` (closed forms of `probe`'s piece).
+    fn load_at(&mut self, i: usize, node: Node, probe: f64) -> LoadNode {
+        self.at(node.t_s, probe);
+        LoadNode { node, force: self.ws.tau[i], speed: self.qd[i], acceleration: self.qdd[i] }
     }
 }
 
-/// One module's values at the nodes of a piece.
-#[derive(Debug, Clone, Copy, Default)]
+/// One module's load at the nodes of a piece.
+#[derive(Debug, Clone, Copy)]
 struct NodeValues {
-    power: [f64; 6],
-    force: [f64; 6],
-    speed: [f64; 6],
+    values: [LoadNode; 6],
+}
+
+impl Default for NodeValues {
+    fn default() -> Self {
+        let zero = LoadNode { node: Node { t_s: 0.0, weight_s: 0.0 }, force: 0.0, speed: 0.0, acceleration: 0.0 };
+        NodeValues { values: [zero; 6] }
+    }
 }
 
 /// The quantities whose peaks are tracked.
@@ -343,8 +310,7 @@ struct Totals {
     force: Peak,
     speed: Peak,
     power: Peak,
-    force_squared: f64,
-    positive_work: f64,
+    /// ∫ P dt so far, for the energy audit at the samples [J].
     net_work: f64,
 }
 
@@ -456,6 +422,7 @@ pub fn inverse(model: &ChainModel, task: &Task, sample_dt_s: f64) -> Result<Inve
             acceleration: Vec::with_capacity(samples),
             force: Vec::with_capacity(samples),
             power: Vec::with_capacity(samples),
+            quadrature: Vec::with_capacity(6 * (samples + breakpoints.len() + MIN_PIECES)),
             summary: ModuleSummary::default(),
         })
         .collect();
@@ -515,7 +482,7 @@ pub fn inverse(model: &ChainModel, task: &Task, sample_dt_s: f64) -> Result<Inve
                 for p in 0..parts {
                     let c = a + (b - a) * p as f64 / parts as f64;
                     let d = if p + 1 == parts { b } else { a + (b - a) * (p + 1) as f64 / parts as f64 };
-                    integrate_piece(&mut ev, &mut totals, &mut nodes, &mut roots, [c, d], [a, b], smooth);
+                    integrate_piece(&mut ev, &mut totals, &mut modules, &mut nodes, &mut roots, [c, d], [a, b], smooth);
                     pieces += 1;
                 }
             }
@@ -529,17 +496,19 @@ pub fn inverse(model: &ChainModel, task: &Task, sample_dt_s: f64) -> Result<Inve
     let duration = task.duration_s;
     let mut positive_total = 0.0;
     for (i, (m, s)) in modules.iter_mut().zip(&totals).enumerate() {
+        let nodes = &m.quadrature;
+        let positive_work_j = integral(nodes.iter().map(|n| (n.node.weight_s, n.power_w().max(0.0))));
         m.summary = ModuleSummary {
             peak_abs_force: s.force.refined(&mut ev, Quantity::Force, i),
-            rms_force: (s.force_squared / duration).sqrt(),
+            rms_force: root_mean_square(nodes.iter().map(|n| (n.node.weight_s, n.force)), duration),
             peak_abs_speed: s.speed.refined(&mut ev, Quantity::Speed, i),
             peak_abs_power_w: s.power.refined(&mut ev, Quantity::Power, i),
-            positive_work_j: s.positive_work,
-            net_work_j: s.net_work,
+            positive_work_j,
+            net_work_j: integral(nodes.iter().map(|n| (n.node.weight_s, n.power_w()))),
         };
-        positive_total += s.positive_work;
+        positive_total += positive_work_j;
     }
-    let net_work: f64 = totals.iter().map(|s| s.net_work).sum();
+    let net_work: f64 = modules.iter().map(|m| m.summary.net_work_j).sum();
     let residual = net_work - (kinetic_end + potential_end - energy_start);
     let relative = if positive_total > 0.0 {
         max_residual / positive_total
@@ -567,11 +536,13 @@ pub fn inverse(model: &ChainModel, task: &Task, sample_dt_s: f64) -> Result<Inve
 }
 
 /// Adds one piece [c, d] of the interval [a, b] between consecutive samples or breakpoints to
-/// the totals; `smooth` is the interval between breakpoints that contains it (one closed form
-/// holds on it).
+/// every module's quadrature (cut where its power changes sign) and peaks; `smooth` is the
+/// interval between breakpoints that contains it (one closed form holds on it).
+#[allow(clippy::too_many_arguments)]
 fn integrate_piece(
     ev: &mut Evaluator,
     totals: &mut [Totals],
+    modules: &mut [ModuleRun],
     nodes: &mut [NodeValues],
     roots: &mut Vec<f64>,
     [c, d]: [f64; 2],
@@ -579,37 +550,24 @@ fn integrate_piece(
     smooth: [f64; 2],
 ) {
     let probe = 0.5 * (a + b);
-    let (mid, half) = (0.5 * (c + d), 0.5 * (d - c));
     // a maximum larger than the best node's lies between that node's neighbours, which are
     // less than half a piece away (the widest gap between nodes is 0.29 of a piece)
-    let reach = half;
+    let reach = 0.5 * (d - c);
     let [lo, hi] = smooth;
-    let mut node_t = [0.0; 6];
-    for (j, (x, w)) in LOBATTO_NODES.iter().zip(LOBATTO_WEIGHTS).enumerate() {
-        let t = if j == 0 {
-            c
-        } else if j == 5 {
-            d
-        } else {
-            mid + half * x
-        };
-        node_t[j] = t;
+    let piece = lobatto6(c, d);
+    for (j, node) in piece.iter().enumerate() {
+        let t = node.t_s;
         ev.at(t, probe);
         for (i, s) in totals.iter_mut().enumerate() {
             let (tau, qd) = (ev.ws.tau[i], ev.qd[i]);
-            let p = tau * qd;
-            s.peaks(tau, qd, p, (t - reach).max(lo), (t + reach).min(hi), probe);
-            s.force_squared += w * half * tau * tau;
-            s.net_work += w * half * p;
-            let node = &mut nodes[i];
-            (node.power[j], node.force[j], node.speed[j]) = (p, tau, qd);
+            s.peaks(tau, qd, tau * qd, (t - reach).max(lo), (t + reach).min(hi), probe);
+            nodes[i].values[j] = LoadNode { node: *node, force: tau, speed: qd, acceleration: ev.qdd[i] };
         }
     }
     for i in 0..totals.len() {
-        let NodeValues { power: p, force, speed } = nodes[i];
-        if speed.iter().all(|&v| v == 0.0) {
-            continue; // at rest: no power
-        }
+        let values = nodes[i].values;
+        let (p, speed): ([f64; 6], [f64; 6]) =
+            (std::array::from_fn(|j| values[j].power_w()), std::array::from_fn(|j| values[j].speed));
         // P = τ q̇ changes sign where τ does if q̇ keeps one sign on the piece (every law does
         // within a move): find τ's zeros then, which the nodes see even where q̇ = 0 at a
         // piece's end (a move starting from rest); otherwise P's.
@@ -620,21 +578,21 @@ fn integrate_piece(
         } else {
             0.0
         };
-        let g: [f64; 6] = std::array::from_fn(|j| if sigma == 0.0 { p[j] } else { sigma * force[j] });
+        let g: [f64; 6] = std::array::from_fn(|j| if sigma == 0.0 { p[j] } else { sigma * values[j].force });
         // split [c, d] where g changes sign: between two nodes of opposite signs at the zero
-        // between them, or at the node(s) where g = 0 between them
+        // between them, or at the node(s) where g = 0 between them (at rest, P = 0: no split)
         roots.clear();
         roots.push(c);
         let mut last: Option<usize> = None; // the last node with g ≠ 0
         for j in 0..6 {
-            if g[j] == 0.0 {
+            if g[j] == 0.0 || speed.iter().all(|&v| v == 0.0) {
                 continue;
             }
             if let Some(l) = last.filter(|&l| (g[l] > 0.0) != (g[j] > 0.0)) {
                 let r = if j == l + 1 {
-                    ev.sign_root(i, sigma, [node_t[l], node_t[j]], [g[l], g[j]], probe)
+                    ev.sign_root(i, sigma, [piece[l].t_s, piece[j].t_s], [g[l], g[j]], probe)
                 } else {
-                    node_t[l + 1]
+                    piece[l + 1].t_s
                 };
                 if r > *roots.last().expect("starts with c") && r < d {
                     roots.push(r);
@@ -642,35 +600,30 @@ fn integrate_piece(
             }
             last = Some(j);
         }
+        let quadrature = &mut modules[i].quadrature;
+        let start = quadrature.len();
         if roots.len() == 1 {
-            // one sign throughout (zeros at nodes at most): the nodes suffice
-            totals[i].positive_work += p.iter().zip(LOBATTO_WEIGHTS).map(|(p, w)| w * p.max(0.0)).sum::<f64>() * half;
-            continue;
-        }
-        roots.push(d);
-        for w in 0..roots.len() - 1 {
-            let (a, b) = (roots[w], roots[w + 1]);
-            if b > a {
-                totals[i].positive_work += ev.power_integral(i, a, b, probe).max(0.0);
+            // one sign throughout (zeros at nodes at most): the piece's nodes suffice
+            quadrature.extend_from_slice(&values);
+        } else {
+            roots.push(d);
+            for w in 0..roots.len() - 1 {
+                let (a, b) = (roots[w], roots[w + 1]);
+                if b > a {
+                    for node in lobatto6(a, b) {
+                        let load = ev.load_at(i, node, probe);
+                        quadrature.push(load);
+                    }
+                }
             }
         }
+        totals[i].net_work += integral(quadrature[start..].iter().map(|n| (n.node.weight_s, n.power_w())));
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn lobatto_is_exact_to_degree_nine() {
-        for degree in 0..=9 {
-            let exact = if degree % 2 == 1 { 0.0 } else { 2.0 / (degree as f64 + 1.0) };
-            let sum: f64 = LOBATTO_NODES.iter().zip(LOBATTO_WEIGHTS).map(|(x, w)| w * x.powi(degree)).sum();
-            assert!((sum - exact).abs() < 1e-15, "degree {degree}: {sum} vs {exact}");
-        }
-        let sum: f64 = LOBATTO_NODES.iter().zip(LOBATTO_WEIGHTS).map(|(x, w)| w * x.powi(10)).sum();
-        assert!((sum - 2.0 / 11.0).abs() > 1e-6, "not exact at degree 10");
-    }
 
     #[test]
     fn samples_run_from_zero_to_the_duration() {

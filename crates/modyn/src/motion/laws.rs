@@ -1,7 +1,7 @@
 //! Motion tasks for serial chains: one motion law per module, each with its own start time, so
 //! that modules move together (seed 000's eq 23 assumes all movements occur simultaneously) or
 //! one after another. A task gives exact q(t), q̇(t), q̈(t) in closed form, for inverse dynamics
-//! ([`crate::sim::inverse`]).
+//! ([`crate::motion::inverse`]).
 //!
 //! ```toml
 //! name = "pick"                 # optional; default: the file name
