@@ -15,7 +15,7 @@
 
 use super::ball_screw::{self, BallScrew, BallScrewError, DutySegment, ScrewChecks, ScrewDuty};
 use super::catalogue::{Catalogue, rad_s_to_rpm};
-use super::duty::{DutyError, DutySummary, MotorCycle, MotorSample};
+use super::duty::{DutyError, DutySummary, MotorCycle, MotorNode, MotorSample};
 use super::selection::{Limits, Requirements, Selection, SelectionError, select, select_for_cycle};
 use super::transmission::Transmission;
 use crate::dynamics::chain::{Workspace, crba, rnea};
@@ -231,13 +231,25 @@ pub fn drives_along<'c>(
             None => (0.0, 0.0),
         };
         let r = &run.modules[i];
-        let effort: Vec<f64> =
-            r.force.iter().zip(&r.velocity).map(|(&f, &v)| f + friction * motion_sign(v, f)).collect();
+        let effort = |force: f64, speed: f64| force + friction * motion_sign(speed, force);
+        let motor_torque = |force: f64, speed: f64, acceleration: f64| {
+            transmission.motor_torque_nm(effort(force, speed), speed) + rotating * acceleration / k
+        };
         let samples: Vec<MotorSample> = (0..run.t_s.len())
             .map(|s| MotorSample {
                 t_s: run.t_s[s],
-                torque_nm: transmission.motor_torque_nm(effort[s], r.velocity[s]) + rotating * r.acceleration[s] / k,
+                torque_nm: motor_torque(r.force[s], r.velocity[s], r.acceleration[s]),
                 speed_rad_s: transmission.motor_speed_rad_s(r.velocity[s]),
+            })
+            .collect();
+        let nodes: Vec<MotorNode> = r
+            .quadrature
+            .iter()
+            .map(|n| MotorNode {
+                node: n.node,
+                torque_nm: motor_torque(n.force, n.speed, n.acceleration),
+                speed_rad_s: transmission.motor_speed_rad_s(n.speed),
+                acceleration_rad_s2: transmission.motor_speed_rad_s(n.acceleration),
             })
             .collect();
         let reflected = match &screw {
@@ -245,12 +257,13 @@ pub fn drives_along<'c>(
             None => transmission.reflected_inertia_kg_m2(largest_diagonal_mass(chain, run, i)),
         };
         let err_duty = |source| SizingError::Duty { module: m.name.clone(), source };
-        let cycle = MotorCycle::new(samples, reflected, 0.0).map_err(err_duty)?;
+        let cycle = MotorCycle::at_nodes(samples, nodes, reflected, 0.0).map_err(err_duty)?;
         let selection = select_for_cycle(catalogue, &cycle, limits)
             .map_err(|source| SizingError::Selection { module: m.name.clone(), source })?;
+        let efforts: Vec<f64> = r.force.iter().zip(&r.velocity).map(|(&f, &v)| effort(f, v)).collect();
         let checks = match &screw {
             Some((s, _)) => Some(
-                screw_checks(s, run, &effort, i, carried_mass_kg(chain, i))
+                screw_checks(s, run, &efforts, i, carried_mass_kg(chain, i))
                     .map_err(|source| SizingError::Screw { module: m.name.clone(), source })?,
             ),
             None => None,

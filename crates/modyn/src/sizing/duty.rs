@@ -6,16 +6,21 @@
 //! [`crate::motion::inverse`]. Each sample is reflected through a [`Transmission`] (motoring or
 //! back-driven) to a motor sample (t, T, ω). Between samples, T(t) and ω(t) are the straight
 //! lines through them (the *linear interpolant*); every figure below is the exact value for that
-//! interpolant, with nothing sampled again:
+//! interpolant, with nothing sampled again: each segment is cut where T or ω crosses zero, so
+//! that T², T ω and |ω| are polynomials of degree ≤ 2 on each piece, and the 2-point Gauss rule
+//! of [`crate::math::quadrature`] (exact to degree 3) integrates them; the sign of P = T ω on a
+//! piece says motoring or regenerating.
 //!
-//! - segment [t_i, t_i+1], h = t_i+1 − t_i, ends a, b: ∫ T² dt = h (a² + a b + b²) / 3;
-//! - ∫ |ω| dt = h (|ω_i| + |ω_i+1|) / 2, or h (ω_i² + ω_i+1²) / (2 (|ω_i| + |ω_i+1|)) when ω
-//!   changes sign on the segment;
-//! - P = T ω is quadratic on a segment; it is cut where T or ω crosses zero, and Simpson's rule
-//!   (exact for quadratics) integrates each piece, whose sign then says motoring or regenerating;
-//! - a dwell of `dwell_s` at zero torque and speed closes the cycle: it lengthens the cycle
-//!   (t_cycle = span of the samples + dwell), so RMS = √(∫ T² dt / t_cycle) falls, as the
-//!   servo-sizing guides count it (THK eq. 54, Oriental Motor: dwell time is part of the cycle).
+//! A cycle built from an inverse-dynamics run ([`MotorCycle::at_nodes`]) is integrated at the
+//! run's own quadrature nodes instead, by the same [`crate::math::quadrature::root_mean_square`]:
+//! a direct drive's RMS torque is then the run's RMS force to the bit. Its energies count
+//! max(P, 0) node by node, exact where P keeps its sign on each of the run's pieces (they are cut
+//! where the load power changes sign; guide friction or a rotor can move that zero inside a
+//! piece, where the split is then a quadrature estimate).
+//!
+//! A dwell of `dwell_s` at zero torque and speed closes the cycle: it lengthens the cycle
+//! (t_cycle = span of the samples + dwell), so RMS = √(∫ T² dt / t_cycle) falls, as the
+//! servo-sizing guides count it (THK eq. 54, Oriental Motor: dwell time is part of the cycle).
 //!
 //! Two samples at the same time are allowed: they write a jump (a trapezoid profile's torque at
 //! its corners). Where η < 1 and the power changes sign between two samples, the true reflected
@@ -27,6 +32,7 @@
 
 use super::catalogue::rad_s_to_rpm;
 use super::transmission::{Transmission, TransmissionError};
+use crate::math::quadrature::{Node, gauss2, integral, root_mean_square};
 
 /// One sample of the load side.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -126,10 +132,34 @@ pub enum DutyError {
     Transmission(#[from] TransmissionError),
 }
 
+/// A drive's load at one quadrature node, at the motor shaft.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotorNode {
+    /// Time [s] and weight [s] of the node.
+    pub node: Node,
+    /// Motor torque the load needs [N·m].
+    pub torque_nm: f64,
+    /// Motor speed [rad/s].
+    pub speed_rad_s: f64,
+    /// Motor acceleration [rad/s²], for a rotor's J_M ω̇.
+    pub acceleration_rad_s2: f64,
+}
+
+/// How a cycle's integrals are taken.
+#[derive(Debug, Clone, PartialEq)]
+enum Quadrature {
+    /// From the linear interpolant of the samples (see the module doc).
+    Interpolant,
+    /// At given nodes (an inverse-dynamics run's, reflected to the motor).
+    Nodes(Vec<MotorNode>),
+}
+
 /// A validated cycle at the motor shaft.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct MotorCycle {
     samples: Vec<MotorSample>,
+    #[serde(skip)]
+    quadrature: Quadrature,
     dwell_s: f64,
     reflected_inertia_kg_m2: f64,
 }
@@ -147,8 +177,43 @@ fn finite(index: usize, field: &'static str, value: f64) -> Result<f64, DutyErro
 impl MotorCycle {
     /// A cycle from motor-side samples (times in non-decreasing order, the last after the
     /// first), the load inertia seen at the motor shaft [kg·m²] and a dwell at rest after the
-    /// last sample [s].
+    /// last sample [s]; its integrals are those of the samples' linear interpolant.
+    ///
+    /// ```
+    /// use modyn::sizing::duty::{MotorCycle, MotorSample};
+    /// // a torque ramp 0 → 6 N·m over 2 s: RMS 6/√3
+    /// let s = |t_s, torque_nm| MotorSample { t_s, torque_nm, speed_rad_s: 10.0 };
+    /// let cycle = MotorCycle::new(vec![s(0.0, 0.0), s(2.0, 6.0)], 0.0, 0.0).unwrap();
+    /// assert!((cycle.summary().rms_torque_nm - 6.0 / 3f64.sqrt()).abs() < 1e-12);
+    /// ```
     pub fn new(samples: Vec<MotorSample>, reflected_inertia_kg_m2: f64, dwell_s: f64) -> Result<Self, DutyError> {
+        Self::validated(samples, Quadrature::Interpolant, reflected_inertia_kg_m2, dwell_s)
+    }
+
+    /// A cycle whose integrals are taken at `nodes` — an inverse-dynamics run's quadrature
+    /// ([`crate::motion::inverse::ModuleRun::quadrature`]) reflected to the motor — so that its
+    /// RMS is the run's own; the samples give the plots and the peak speed, the nodes (which
+    /// include every sample) the peak torque.
+    pub fn at_nodes(
+        samples: Vec<MotorSample>,
+        nodes: Vec<MotorNode>,
+        reflected_inertia_kg_m2: f64,
+        dwell_s: f64,
+    ) -> Result<Self, DutyError> {
+        for (index, n) in nodes.iter().enumerate() {
+            finite(index, "node torque_nm", n.torque_nm)?;
+            finite(index, "node speed_rad_s", n.speed_rad_s)?;
+            finite(index, "node acceleration_rad_s2", n.acceleration_rad_s2)?;
+        }
+        Self::validated(samples, Quadrature::Nodes(nodes), reflected_inertia_kg_m2, dwell_s)
+    }
+
+    fn validated(
+        samples: Vec<MotorSample>,
+        quadrature: Quadrature,
+        reflected_inertia_kg_m2: f64,
+        dwell_s: f64,
+    ) -> Result<Self, DutyError> {
         if samples.len() < 2 {
             return Err(DutyError::TooFewSamples { count: samples.len() });
         }
@@ -165,6 +230,7 @@ impl MotorCycle {
         }
         Ok(MotorCycle {
             samples,
+            quadrature,
             dwell_s: non_negative("dwell_s", dwell_s, "s")?,
             reflected_inertia_kg_m2: non_negative("reflected_inertia_kg_m2", reflected_inertia_kg_m2, "kg·m²")?,
         })
@@ -214,77 +280,61 @@ impl MotorCycle {
     }
 
     /// The figures with a motor rotor of inertia `rotor_inertia_kg_m2` [kg·m², ≥ 0] turning
-    /// along: its torque J_M ω̇ adds to the load's on every segment.
+    /// along: its torque J_M ω̇ adds to the load's at every node.
     pub fn summary_with_rotor(&self, rotor_inertia_kg_m2: f64) -> Result<DutySummary, DutyError> {
         Ok(self.summarize(non_negative("rotor_inertia_kg_m2", rotor_inertia_kg_m2, "kg·m²")?))
     }
 
     fn summarize(&self, rotor_inertia_kg_m2: f64) -> DutySummary {
         let s = &self.samples;
-        let mut totals = Segment::default();
-        let mut peak_torque_nm: f64 = 0.0;
-        // a sample on no segment of positive length (the middle of three at one time) still counts
-        let mut covered = vec![false; s.len()];
-        for (i, w) in s.windows(2).enumerate() {
-            let h = w[1].t_s - w[0].t_s;
-            if h == 0.0 {
-                continue;
+        let (nodes, peak_torque_nm) = match &self.quadrature {
+            Quadrature::Interpolant => interpolant_nodes(s, rotor_inertia_kg_m2),
+            Quadrature::Nodes(nodes) => {
+                let with_rotor: Vec<(Node, f64, f64)> = nodes
+                    .iter()
+                    .map(|n| (n.node, n.torque_nm + rotor_inertia_kg_m2 * n.acceleration_rad_s2, n.speed_rad_s))
+                    .collect();
+                let peak = with_rotor.iter().map(|n| n.1.abs()).fold(0.0, f64::max);
+                (with_rotor, peak)
             }
-            // rotor torque J_M ω̇, constant on the segment
-            let c = rotor_inertia_kg_m2 * (w[1].speed_rad_s - w[0].speed_rad_s) / h;
-            let (a, b) = (w[0].torque_nm + c, w[1].torque_nm + c);
-            peak_torque_nm = peak_torque_nm.max(a.abs()).max(b.abs());
-            totals.add(&Segment::integrate(h, (a, b), (w[0].speed_rad_s, w[1].speed_rad_s)));
-            covered[i] = true;
-            covered[i + 1] = true;
-        }
-        for (sample, _) in s.iter().zip(&covered).filter(|(_, c)| !**c) {
-            peak_torque_nm = peak_torque_nm.max(sample.torque_nm.abs());
-        }
+        };
         let cycle_s = s[s.len() - 1].t_s - s[0].t_s + self.dwell_s;
+        let power = |&(n, torque, speed): &(Node, f64, f64)| (n.weight_s, torque * speed);
         DutySummary {
             cycle_s,
             dwell_s: self.dwell_s,
             peak_torque_nm,
-            rms_torque_nm: (totals.torque_squared / cycle_s).sqrt(),
+            rms_torque_nm: root_mean_square(nodes.iter().map(|&(n, torque, _)| (n.weight_s, torque)), cycle_s),
             peak_speed_rad_s: s.iter().map(|s| s.speed_rad_s.abs()).fold(0.0, f64::max),
-            mean_speed_rad_s: totals.abs_speed / cycle_s,
+            mean_speed_rad_s: integral(nodes.iter().map(|&(n, _, speed)| (n.weight_s, speed.abs()))) / cycle_s,
             reflected_inertia_kg_m2: self.reflected_inertia_kg_m2,
             rotor_inertia_kg_m2,
-            energy_motoring_j: totals.energy_out,
-            energy_regenerated_j: totals.energy_in,
+            energy_motoring_j: integral(nodes.iter().map(power).map(|(w, p)| (w, p.max(0.0)))),
+            energy_regenerated_j: integral(nodes.iter().map(power).map(|(w, p)| (w, (-p).max(0.0)))),
         }
     }
 }
 
-/// Exact integrals over one segment of the linear interpolant.
-#[derive(Debug, Default)]
-struct Segment {
-    /// ∫ T² dt [N²·m²·s].
-    torque_squared: f64,
-    /// ∫ |ω| dt [rad].
-    abs_speed: f64,
-    /// ∫ max(T ω, 0) dt [J].
-    energy_out: f64,
-    /// ∫ max(−T ω, 0) dt [J].
-    energy_in: f64,
-}
-
-impl Segment {
-    /// Integrals over a segment of length `h` [s] on which T runs linearly from `torque.0` to
-    /// `torque.1` [N·m] and ω from `speed.0` to `speed.1` [rad/s].
-    fn integrate(h: f64, torque: (f64, f64), speed: (f64, f64)) -> Segment {
-        let (a, b) = torque;
-        let (w0, w1) = speed;
-        // ∫ (a + (b − a) s)² h ds over [0, 1] = h (a² + a b + b²) / 3
-        let torque_squared = h * (a * a + a * b + b * b) / 3.0;
-        // |ω| is linear, or two triangles split at the zero w0 / (w0 − w1)
-        let abs_speed = if w0 * w1 >= 0.0 {
-            0.5 * h * (w0.abs() + w1.abs())
-        } else {
-            0.5 * h * (w0 * w0 + w1 * w1) / (w0.abs() + w1.abs())
-        };
-        // P(s) = T(s) ω(s) keeps its sign between the zeros of T and ω; Simpson is exact on each piece
+/// The linear interpolant of `samples` (torque plus the rotor's J_M ω̇, constant on a segment)
+/// as quadrature nodes (time and weight, torque, speed) — each segment cut where the torque or
+/// the speed crosses zero, so that T², T ω and |ω| are polynomials of degree ≤ 2 on each piece,
+/// which the 2-point Gauss rule integrates exactly — and the peak |torque| (at segments' ends).
+fn interpolant_nodes(samples: &[MotorSample], rotor_inertia_kg_m2: f64) -> (Vec<(Node, f64, f64)>, f64) {
+    let mut nodes = Vec::with_capacity(4 * samples.len());
+    let mut peak: f64 = 0.0;
+    // a sample on no segment of positive length (the middle of three at one time) still counts
+    let mut covered = vec![false; samples.len()];
+    for (i, w) in samples.windows(2).enumerate() {
+        let h = w[1].t_s - w[0].t_s;
+        if h == 0.0 {
+            continue;
+        }
+        let c = rotor_inertia_kg_m2 * (w[1].speed_rad_s - w[0].speed_rad_s) / h;
+        let (a, b) = (w[0].torque_nm + c, w[1].torque_nm + c);
+        let (w0, w1) = (w[0].speed_rad_s, w[1].speed_rad_s);
+        peak = peak.max(a.abs()).max(b.abs());
+        covered[i] = true;
+        covered[i + 1] = true;
         let zero = |p: f64, q: f64| (p * q < 0.0).then(|| p / (p - q));
         let mut cuts = [0.0, 1.0, 1.0, 1.0];
         let mut n = 1;
@@ -293,26 +343,17 @@ impl Segment {
             n += 1;
         }
         cuts[..n].sort_by(f64::total_cmp);
-        let power = |s: f64| (a + (b - a) * s) * (w0 + (w1 - w0) * s);
-        let (mut energy_out, mut energy_in) = (0.0, 0.0);
         for piece in cuts[..=n].windows(2) {
-            let (s0, s1) = (piece[0], piece[1]);
-            let e = h * (s1 - s0) / 6.0 * (power(s0) + 4.0 * power(0.5 * (s0 + s1)) + power(s1));
-            if e > 0.0 {
-                energy_out += e;
-            } else {
-                energy_in -= e;
+            for node in gauss2(w[0].t_s + h * piece[0], w[0].t_s + h * piece[1]) {
+                let s = (node.t_s - w[0].t_s) / h;
+                nodes.push((node, a + (b - a) * s, w0 + (w1 - w0) * s));
             }
         }
-        Segment { torque_squared, abs_speed, energy_out, energy_in }
     }
-
-    fn add(&mut self, other: &Segment) {
-        self.torque_squared += other.torque_squared;
-        self.abs_speed += other.abs_speed;
-        self.energy_out += other.energy_out;
-        self.energy_in += other.energy_in;
+    for (sample, _) in samples.iter().zip(&covered).filter(|(_, c)| !**c) {
+        peak = peak.max(sample.torque_nm.abs());
     }
+    (nodes, peak)
 }
 
 /// A speed and a torque at the motor shaft.
