@@ -229,10 +229,10 @@ fn size_on_the_vehicle_picks_a_wheel_motor_for_the_vertical_pipe() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     // the torque is the traction calculation's at 90°, the least press (computed here too)
     let vehicle = builtin::articulated_inspection();
-    let inputs = modyn::report::traction::TractionInputs::from_vehicle(&vehicle).unwrap();
+    let inputs = modyn::sizing::traction::TractionInputs::from_vehicle(&vehicle).unwrap();
     let torque = inputs.row(90.0).unwrap().min_press_wheel_torque_nm.unwrap();
     assert!(rel(v["wheel_torque_nm"].as_f64().unwrap(), torque) < 1e-15);
     let cat = modyn::input::builtin::catalogue();
-    let best = modyn::report::traction::wheel_motor_selection(torque, &cat, &Limits::default()).unwrap();
+    let best = modyn::sizing::wheel_motor::selection(torque, &cat, &Limits::default()).unwrap();
     assert_eq!(v["selected_motor"].as_str(), Some(best.best().unwrap().motor.name.as_str()));
 }

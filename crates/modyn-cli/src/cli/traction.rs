@@ -15,11 +15,10 @@ use clap::ValueEnum;
 use super::{TextOrJson, UserError};
 use modyn::model::{DrivenWheels, Model, TractionSetup, Vehicle};
 use modyn::report::table::{fmt, text_table};
-use modyn::report::traction::{
-    HEADER, LEGEND, TractionInputs, limited_by, row_cells, steepest_incline_deg, steepest_sentence,
-    vertical_pipe_sentences,
+use modyn::report::traction::{HEADER, LEGEND, row_cells, steepest_sentence, vertical_pipe_sentences};
+use modyn::sizing::traction::{
+    PAPER_001_WHEEL_TORQUE_NM, TractionError, TractionInputs, TractionRobot, paper_001_vertical_pipe,
 };
-use modyn::sizing::traction::{PAPER_001_WHEEL_TORQUE_NM, TractionError, TractionRobot, paper_001_vertical_pipe};
 
 /// Which wheels the motors drive (`--driven`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -160,11 +159,8 @@ pub fn run(model_path: &Path, flags: &Flags) -> anyhow::Result<()> {
                 obj.insert("row".into(), serde_json::to_value(row)?);
             }
             obj.insert("model".into(), vehicle.name.clone().into());
-            obj.insert(
-                "steepest_incline_deg".into(),
-                serde_json::to_value(steepest_incline_deg(&table.incline_limit))?,
-            );
-            obj.insert("limited_by".into(), serde_json::to_value(limited_by(&table.incline_limit))?);
+            obj.insert("steepest_incline_deg".into(), serde_json::to_value(table.incline_limit.steepest_deg())?);
+            obj.insert("limited_by".into(), serde_json::to_value(table.incline_limit.limited_by())?);
             obj.insert(
                 "vertical_pipe".into(),
                 serde_json::json!({

@@ -16,42 +16,9 @@ use crate::motion::inverse::{InverseRun, inverse};
 use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
 use crate::sizing::ball_screw::paper000;
 use crate::sizing::catalogue::{Catalogue, Motor, rad_s_to_rpm};
-use crate::sizing::chain::{
-    DriveDuty, ScrewAtState, SizingError, drives_along, guide_friction_n, motion_sign, screw_at_state, select_at_state,
-};
+use crate::sizing::chain::{ChainSizing, DriveDuty, SizingError, guide_friction_n, motion_sign, size_chain};
 use crate::sizing::selection::{Candidate, Limits, Requirements, Selection, select};
-
-/// Everything `modyn size` computes for a chain.
-pub struct ChainSizing<'c> {
-    /// Table 1's figures for the first ball-screw module at the model's `[operating_point]`, and
-    /// the motor choice for them (None without a ball screw or an operating point).
-    pub at_point: Option<(ScrewAtState, Selection<'c>)>,
-    /// Every drive along the task, if one was given.
-    pub along_task: Vec<DriveDuty<'c>>,
-}
-
-/// Sizes `chain`'s drives: at its operating point, and along `run` if given.
-pub fn size_chain<'c>(
-    chain: &Chain,
-    run: Option<&InverseRun>,
-    catalogue: &'c Catalogue,
-    limits: &Limits,
-) -> Result<ChainSizing<'c>, SizingError> {
-    let screw_module = chain.modules.iter().position(|m| m.drive.is_some_and(|d| d.name() == "ball-screw"));
-    let at_point = match (screw_module, &chain.operating_point) {
-        (Some(i), Some(state)) => {
-            let point = screw_at_state(chain, i, state)?;
-            let selection = select_at_state(catalogue, &point, limits)?;
-            Some((point, selection))
-        }
-        _ => None,
-    };
-    let along_task = match run {
-        Some(run) => drives_along(chain, run, catalogue, limits)?,
-        None => Vec::new(),
-    };
-    Ok(ChainSizing { at_point, along_task })
-}
+use crate::sizing::wheel_motor::WheelMotorSizing;
 
 fn candidate_json(c: &Candidate) -> Value {
     json!({ "motor": c.motor.name, "fit": c.fit(), "mass_kg": c.motor.mass_kg, "checks": c.checks })
@@ -180,6 +147,28 @@ pub fn chain_text(chain: &Chain, sizing: &ChainSizing) -> String {
         t += "\nnothing to size: give --task, or a ball-screw drive and an [operating_point] in the model\n";
     }
     t
+}
+
+/// `modyn size` of a vehicle as text.
+pub fn wheel_motor_text(w: &WheelMotorSizing) -> String {
+    let mut t = format!(
+        "wheel motor of `{}`: {:.4} N·m per driven wheel holds it in a vertical pipe at the least press ({:.2} N \
+         per leg); no speed requirement (none given)\n  torque safety factor {}\n",
+        w.model, w.wheel_torque_nm, w.press_force_per_leg_n, w.selection.limits.safety_factor
+    );
+    t += &choice_text(&w.selection);
+    t
+}
+
+/// `modyn size --format json` of a vehicle.
+pub fn wheel_motor_json(w: &WheelMotorSizing) -> Value {
+    json!({
+        "model": w.model,
+        "wheel_torque_nm": w.wheel_torque_nm,
+        "press_force_per_leg_n": w.press_force_per_leg_n,
+        "selected_motor": w.selection.best().ok().map(|c| c.motor.name.clone()),
+        "selection": selection_json(&w.selection),
+    })
 }
 
 /// The paper's requirement (Table 1's M_m = 1.93 N·m at the chosen motor's 3000 rpm) with the

@@ -9,66 +9,10 @@ use super::table::{csv_optional, fmt, markdown};
 use super::vehicle::ReportError;
 use crate::model::Vehicle;
 use crate::sizing::catalogue::Catalogue;
-use crate::sizing::selection::{Limits, Requirements, Selection, SelectionError, select};
+use crate::sizing::selection::Limits;
 use crate::sizing::traction::{
-    InclineLimit, Limit, TractionConditions, TractionRobot, TractionRow, TractionTable, WallPress,
-    paper_001_vertical_pipe, traction_row, traction_table,
+    InclineLimit, Limit, TractionInputs, TractionRow, TractionTable, paper_001_vertical_pipe,
 };
-
-/// What the traction calculation takes, gathered from a vehicle file (and, on the command line,
-/// flags).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TractionInputs {
-    /// The robot's masses, wheel radius and wheel count.
-    pub robot: TractionRobot,
-    /// Contact and motion conditions.
-    pub conditions: TractionConditions,
-    /// One leg's wall press.
-    pub wall_press: WallPress,
-    /// Motor torque available per driven wheel [N·m].
-    pub max_wheel_torque_nm: f64,
-}
-
-impl TractionInputs {
-    /// The inputs a vehicle file gives, if it has both `[wall_press]` and `[traction]`.
-    pub fn from_vehicle(vehicle: &Vehicle) -> Option<TractionInputs> {
-        let (wall_press, setup) = (vehicle.wall_press?, vehicle.traction?);
-        Some(TractionInputs {
-            robot: TractionRobot::from_vehicle(vehicle),
-            conditions: setup.conditions(),
-            wall_press,
-            max_wheel_torque_nm: setup.max_wheel_torque_nm,
-        })
-    }
-
-    /// The table over γ = 0°, `step_deg`, …, 90°.
-    pub fn table(&self, step_deg: f64) -> Result<TractionTable, crate::sizing::traction::TractionError> {
-        traction_table(&self.robot, &self.conditions, &self.wall_press, self.max_wheel_torque_nm, step_deg)
-    }
-
-    /// The row at `incline_deg`.
-    pub fn row(&self, incline_deg: f64) -> Result<TractionRow, crate::sizing::traction::TractionError> {
-        traction_row(&self.robot, &self.conditions, &self.wall_press, self.max_wheel_torque_nm, incline_deg)
-    }
-}
-
-/// The steepest climbable inclination [deg]: 90 when every inclination climbs, None when not
-/// even a horizontal pipe does.
-pub fn steepest_incline_deg(limit: &InclineLimit) -> Option<f64> {
-    match limit {
-        InclineLimit::UpToVertical => Some(90.0),
-        InclineLimit::UpTo { incline_rad, .. } => Some(incline_rad.to_degrees()),
-        InclineLimit::NotEvenHorizontal { .. } => None,
-    }
-}
-
-/// What stops the climb; None when nothing does up to vertical.
-pub fn limited_by(limit: &InclineLimit) -> Option<Limit> {
-    match limit {
-        InclineLimit::UpToVertical => None,
-        InclineLimit::UpTo { limited_by, .. } | InclineLimit::NotEvenHorizontal { limited_by } => Some(*limited_by),
-    }
-}
 
 fn limit_words(limit: Limit) -> &'static str {
     match limit {
@@ -339,28 +283,12 @@ pub fn section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportError> {
     Ok(md)
 }
 
-/// Every catalogue motor against holding `torque_nm` per wheel (peak = RMS) with `limits`. No
-/// speed requirement: the paper gives no design speed.
-pub fn wheel_motor_selection<'c>(
-    torque_nm: f64,
-    catalogue: &'c Catalogue,
-    limits: &Limits,
-) -> Result<Selection<'c>, SelectionError> {
-    let requirements = Requirements {
-        peak_torque_nm: torque_nm,
-        rms_torque_nm: torque_nm,
-        peak_speed_rad_s: 0.0,
-        mean_speed_rad_s: None,
-        load_inertia_kg_m2: None,
-    };
-    select(catalogue, &requirements, limits)
-}
-
 /// The report's sentence on the wheel motor for the vertical pipe, with the default limits, and
 /// how the paper's own servo fares.
 fn wheel_motor_sentence(torque_nm: f64, catalogue: &Catalogue) -> Result<String, ReportError> {
     let limits = Limits::default();
-    let sel = wheel_motor_selection(torque_nm, catalogue, &limits).map_err(|e| ReportError::Task(e.to_string()))?;
+    let sel = crate::sizing::wheel_motor::selection(torque_nm, catalogue, &limits)
+        .map_err(|e| ReportError::Task(e.to_string()))?;
     let best = match sel.best() {
         Ok(c) => format!("the lightest that passes every check is `{}` ({:?})", c.motor.name, c.fit()),
         Err(no) => no.to_string(),

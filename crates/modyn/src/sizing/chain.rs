@@ -281,6 +281,48 @@ pub fn drives_along<'c>(
     Ok(out)
 }
 
+/// Everything `modyn size` computes for a chain.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ChainSizing<'c> {
+    /// Table 1's figures for the first ball-screw module at the model's `[operating_point]`, and
+    /// the motor choice for them (None without a ball screw or an operating point).
+    pub at_point: Option<(ScrewAtState, Selection<'c>)>,
+    /// Every drive along the task, if one was given.
+    pub along_task: Vec<DriveDuty<'c>>,
+}
+
+/// Sizes `chain`'s drives: at its operating point, and along `run` if given.
+///
+/// ```
+/// use modyn::sizing::{chain::size_chain, selection::Limits};
+/// let arm = modyn::input::builtin::trttr_demining();
+/// let catalogue = modyn::input::builtin::catalogue();
+/// let sizing = size_chain(&arm, None, &catalogue, &Limits::default()).unwrap();
+/// let (table1, motor) = sizing.at_point.expect("a ball screw and an operating point");
+/// assert!(table1.driving_moment_nm > 0.0 && motor.best().is_ok());
+/// ```
+pub fn size_chain<'c>(
+    chain: &Chain,
+    run: Option<&InverseRun>,
+    catalogue: &'c Catalogue,
+    limits: &Limits,
+) -> Result<ChainSizing<'c>, SizingError> {
+    let screw_module = chain.modules.iter().position(|m| m.drive.is_some_and(|d| d.name() == "ball-screw"));
+    let at_point = match (screw_module, &chain.operating_point) {
+        (Some(i), Some(state)) => {
+            let point = screw_at_state(chain, i, state)?;
+            let selection = select_at_state(catalogue, &point, limits)?;
+            Some((point, selection))
+        }
+        _ => None,
+    };
+    let along_task = match run {
+        Some(run) => drives_along(chain, run, catalogue, limits)?,
+        None => Vec::new(),
+    };
+    Ok(ChainSizing { at_point, along_task })
+}
+
 /// max over the run's samples of M_ii(q) [kg·m² | kg].
 fn largest_diagonal_mass(chain: &Chain, run: &InverseRun, i: usize) -> f64 {
     let model = ChainModel::compile(chain);

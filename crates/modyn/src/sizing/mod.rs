@@ -16,3 +16,4 @@ pub mod duty;
 pub mod selection;
 pub mod traction;
 pub mod transmission;
+pub mod wheel_motor;

@@ -683,6 +683,26 @@ pub enum InclineLimit {
     },
 }
 
+impl InclineLimit {
+    /// The steepest climbable inclination [deg]: 90 when every inclination climbs, None when not
+    /// even a horizontal pipe does.
+    pub fn steepest_deg(&self) -> Option<f64> {
+        match self {
+            InclineLimit::UpToVertical => Some(90.0),
+            InclineLimit::UpTo { incline_rad, .. } => Some(incline_rad.to_degrees()),
+            InclineLimit::NotEvenHorizontal { .. } => None,
+        }
+    }
+
+    /// What stops the climb; None when nothing does up to vertical.
+    pub fn limited_by(&self) -> Option<Limit> {
+        match self {
+            InclineLimit::UpToVertical => None,
+            InclineLimit::UpTo { limited_by, .. } | InclineLimit::NotEvenHorizontal { limited_by } => Some(*limited_by),
+        }
+    }
+}
+
 /// Traction capacity Σ_driven min(τ_max / r, μ N) minus required traction, at γ [N]. ≥ 0: the
 /// robot climbs (eqs 30, 31 with the motor limit).
 fn margin_unchecked(
@@ -1011,7 +1031,9 @@ pub fn traction_table(
     })
 }
 
+mod inputs;
 mod paper001;
+pub use inputs::TractionInputs;
 pub use paper001::*;
 
 #[cfg(test)]
