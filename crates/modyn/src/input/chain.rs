@@ -165,7 +165,9 @@ pub(crate) fn parse(source: &SourceFile) -> Result<(Chain, Vec<Warning>), InputE
         modules.push(ChainModule {
             name: name.clone(),
             kind: m.kind,
-            axis: axis / norm,
+            // a length that overflows (components near f64::MAX) leaves the direction computable
+            // with the largest component factored out first
+            axis: if norm.is_finite() { axis / norm } else { (axis / axis.amax()).normalize() },
             placement_m,
             placement_rotation,
             body: Body { mass_kg, com_m, inertia_kg_m2: inertia },

@@ -98,6 +98,17 @@ mod tests {
         assert_eq!((err.key.as_deref(), err.value.as_deref()), (Some("modules[0].mass_kg"), Some("-1.0")));
     }
 
+    /// An axis whose length overflows f64 (found by tests/fuzz_loaders.rs) still has a
+    /// direction: it is normalised, not divided by an infinite length into zero.
+    #[test]
+    fn a_huge_axis_is_still_normalised() {
+        for (axis, unit) in [("[-1e308, 0.0, 0.0]", [-1.0, 0.0, 0.0]), ("[0.0, 1.2e308, 1.6e308]", [0.0, 0.6, 0.8])] {
+            let text = PENDULUM.replacen("axis = [0.0, 0.0, 1.0]", &format!("axis = {axis}"), 1);
+            let Ok((Model::Chain(c), _)) = parse_text(&text) else { panic!("{axis} loads") };
+            assert!((c.modules[0].axis - Vector3::from(unit)).norm() < 1e-15, "{axis}: {}", c.modules[0].axis);
+        }
+    }
+
     #[test]
     fn unknown_key_is_named() {
         let text = builtin::ARTICULATED_INSPECTION.replacen("[base]", "[base]\nmas_kg = 1.0", 1);

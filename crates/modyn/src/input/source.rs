@@ -106,8 +106,30 @@ fn plain_types(message: &str) -> String {
 
 impl SourceFile {
     /// Reads `path` for parsing, or says which file could not be read.
+    /// Text that is not UTF-8 is refused at the line and column of its first bad byte.
     pub fn load(path: &Path) -> Result<SourceFile, LoadError> {
-        SourceFile::read(path).map_err(|source| LoadError::Read { path: path.to_path_buf(), source })
+        let bytes = std::fs::read(path).map_err(|source| LoadError::Read { path: path.to_path_buf(), source })?;
+        Ok(SourceFile::from_bytes(path, bytes)?)
+    }
+
+    /// Wraps the bytes of a file, which must be UTF-8 text (TOML is): otherwise an error at the
+    /// line and column of the first byte that is not, with that line echoed (lossily).
+    pub fn from_bytes(path: impl Into<PathBuf>, bytes: impl Into<Vec<u8>>) -> Result<SourceFile, InputError> {
+        let path = path.into();
+        match String::from_utf8(bytes.into()) {
+            Ok(text) => Ok(SourceFile { path, text }),
+            Err(e) => {
+                let at = e.utf8_error().valid_up_to();
+                let byte = e.as_bytes()[at];
+                // the valid prefix is unchanged by the lossy conversion, so `at` is still its end
+                let lossy = SourceFile { path, text: String::from_utf8_lossy(e.as_bytes()).into_owned() };
+                Err(lossy.error_at(
+                    at,
+                    None,
+                    format!("byte 0x{byte:02X} is not UTF-8 text; expected a UTF-8 (TOML) file"),
+                ))
+            }
+        }
     }
 
     /// Reads a file.
@@ -365,6 +387,22 @@ mod tests {
             assert_eq!((e.location.line, e.key.as_deref()), (3, Some("name")), "{bad}: {e}");
             assert!(e.message.contains("plain file name"), "{e}");
         }
+    }
+
+    /// A file that is not UTF-8 is refused at the line and column of its first bad byte, both
+    /// from bytes and when read from disk.
+    #[test]
+    fn bytes_that_are_not_utf8_are_refused_at_their_line() {
+        let bytes = b"kind = \"chain\"\nname = \"a\xFFb\"\n".to_vec();
+        let e = SourceFile::from_bytes("m.toml", bytes.clone()).unwrap_err();
+        assert_eq!((e.location.line, e.location.column), (2, 10), "{e}");
+        assert!(e.message.contains("0xFF") && e.location.line_text.contains('\u{FFFD}'), "{e}");
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("m.toml");
+        std::fs::write(&path, &bytes).unwrap();
+        let Err(LoadError::Invalid(e)) = SourceFile::load(&path) else { panic!("refused as invalid") };
+        assert_eq!((e.location.file.as_path(), e.location.line), (path.as_path(), 2), "{e}");
+        assert_eq!(SourceFile::from_bytes("m.toml", "a = \"é\"").unwrap().text, "a = \"é\"");
     }
 
     #[test]
