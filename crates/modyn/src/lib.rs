@@ -51,6 +51,7 @@ pub mod io;
 pub mod math;
 pub mod model;
 pub mod motion;
+pub mod papers;
 pub mod report;
 pub mod samples;
 pub mod sim;

@@ -14,11 +14,10 @@ use clap::ValueEnum;
 
 use super::{TextOrJson, UserError};
 use modyn::model::{DrivenWheels, Model, TractionSetup, Vehicle};
+use modyn::papers::seed001::{PAPER_001_WHEEL_TORQUE_NM, paper_001_vertical_pipe};
 use modyn::report::table::{fmt, text_table};
 use modyn::report::traction::{HEADER, LEGEND, row_cells, steepest_sentence, vertical_pipe_sentences};
-use modyn::sizing::traction::{
-    PAPER_001_WHEEL_TORQUE_NM, TractionError, TractionInputs, TractionRobot, paper_001_vertical_pipe,
-};
+use modyn::sizing::traction::{TractionError, TractionInputs, TractionRobot};
 
 /// Which wheels the motors drive (`--driven`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -1,8 +1,8 @@
 //! Seed 000's TRTTR arm at the paper's operating point: the generalized forces of the exact
 //! model beside the left-hand sides of the paper's eq 23.
 //!
-//! The paper's eq 23 is transcribed here as printed — it is the thing being checked, never a
-//! source of results (docs/errata.md, E000-1 … E000-3 explain every difference).
+//! The paper's eq 23 is [`crate::papers::seed000`]'s transcription — the thing being checked, never
+//! a source of results (docs/errata.md, E000-1 … E000-3 explain every difference).
 
 use std::path::Path;
 
@@ -13,10 +13,8 @@ use crate::input::SourceFile;
 use crate::input::builtin::TASKS;
 use crate::model::{Chain, ChainModel, ChainState, JointKind};
 use crate::motion::inverse::inverse;
+use crate::papers::seed000::eq23;
 use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
-
-/// g in the paper's P_i = m_i g (eq 30: "g = 9.8 m/s2") [m/s²].
-pub(crate) const PAPER_G: f64 = 9.8;
 
 /// One row of the comparison.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,34 +25,6 @@ pub struct Row {
     pub exact: f64,
     /// The paper's eq 23 (its left-hand side; for v1 plus Σ P_i, i.e. the F1 it implies) [N | N·m].
     pub paper: f64,
-}
-
-/// Evaluates eq 23 as printed (its first row: eq 29's left-hand side plus the weights) with the model's masses, l3, and J_Δ1^(2), J_Δ1^(3) (the first two
-/// rotation modules' inertias about the vertical). At this operating point q̇2 = v̇3 = 0, so
-/// the terms in l4, l5, J4, J5 vanish and need no value.
-pub(crate) fn eq23(c: &Chain, p: &ChainState) -> [f64; 5] {
-    let m: Vec<f64> = c.modules.iter().map(|m| m.body.mass_kg).collect();
-    let l3 = c.modules[2].placement_m.y;
-    let (j2, j3) = (c.modules[1].body.inertia_kg_m2[(2, 2)], c.modules[2].body.inertia_kg_m2[(2, 2)]);
-    let (&[_, q1, v2, _, q2], &[dv1, dq1, dv2, dv3, _], &[ddv1, ddq1, ddv2, ddv3, _]) =
-        (p.q.as_slice(), p.qd.as_slice(), p.qdd.as_slice())
-    else {
-        unreachable!("compare checks the chain has five modules");
-    };
-    let (sum_m, m345, m45) = (m.iter().sum::<f64>(), m[2] + m[3] + m[4], m[3] + m[4]);
-    let r3 = l3 + v2;
-    [
-        // F1 − Σ P_i = (Σ m) v̈1 − m3 v̇1 v̇2 sin q1 − m3 (l3 + v2) v̇1 q̇1 cos q1
-        sum_m * ddv1 - m[2] * dv1 * dv2 * q1.sin() - m[2] * r3 * dv1 * dq1 * q1.cos() + sum_m * PAPER_G,
-        // M2 = [J2 + J3 + m3 (l3 + v2)²] q̈1 + m3 (l3 + v2) v̇1 q̇1 cos q1
-        (j2 + j3 + m[2] * r3 * r3) * ddq1 + m[2] * r3 * dv1 * dq1 * q1.cos(),
-        // F3 = (m3 + m4 + m5) v̈2 − m3 v̇1 v̇2 sin q1 − (m4 + m5) v̇2 v̇3 sin q2 − [..] v̇2 q̇2 cos q2
-        m345 * ddv2 - m[2] * dv1 * dv2 * q1.sin() - m45 * dv2 * dv3 * q2.sin(),
-        // F4 = (m4 + m5) v̈3 − (m4 + m5) v̇2 v̇3 sin q2
-        m45 * ddv3 - m45 * dv2 * dv3 * q2.sin(),
-        // M5 = [..] q̈2 − [..] v̇2 q̇2 cos q2 (both terms vanish here)
-        0.0,
-    ]
 }
 
 /// The exact model's generalized forces beside eq 23's, at `point`.
@@ -163,6 +133,7 @@ pub fn section(dir: &Path, chain: &Chain) -> Result<String, ReportError> {
 mod tests {
     use super::*;
     use crate::input::builtin;
+    use crate::papers::seed000::PAPER_G;
 
     /// v1 translates the whole arm along the horizontal y0 from a base fixed in the world, so the
     /// force it needs is Newton's law for the arm as one system: Q1 = d²/dt² Σ m_i y_i (the

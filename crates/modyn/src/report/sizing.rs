@@ -13,8 +13,8 @@ use crate::input::builtin::TASKS;
 use crate::model::drive::Drive;
 use crate::model::{Chain, ChainModel, ChainState};
 use crate::motion::inverse::{InverseRun, inverse};
+use crate::papers::seed000::table1 as paper000;
 use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
-use crate::sizing::ball_screw::paper000;
 use crate::sizing::catalogue::{Catalogue, Motor, rad_s_to_rpm};
 use crate::sizing::chain::{ChainSizing, DriveDuty, SizingError, guide_friction_n, motion_sign, size_chain};
 use crate::sizing::selection::{Candidate, Limits, Requirements, Selection, select};
@@ -394,7 +394,7 @@ fn base_force_figure(dir: &Path, chain: &Chain, run: &InverseRun) -> Result<Stri
             for (i, m) in run.modules.iter().enumerate() {
                 (state.q[i], state.qd[i], state.qdd[i]) = (m.position[k], m.velocity[k], m.acceleration[k]);
             }
-            super::paper000::eq23(chain, &state)[0] + paper000::INPUTS.guide_friction_n()
+            crate::papers::seed000::eq23(chain, &state)[0] + paper000::INPUTS.guide_friction_n()
         })
         .collect();
     let figure = Figure {

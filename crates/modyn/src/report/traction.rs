@@ -8,11 +8,10 @@ use super::plot::{Figure, Panel, PlotError, Series, write_svg_and_png};
 use super::table::{csv_optional, fmt, markdown};
 use super::vehicle::ReportError;
 use crate::model::Vehicle;
+use crate::papers::seed001::paper_001_vertical_pipe;
 use crate::sizing::catalogue::Catalogue;
 use crate::sizing::selection::Limits;
-use crate::sizing::traction::{
-    InclineLimit, Limit, TractionInputs, TractionRow, TractionTable, paper_001_vertical_pipe,
-};
+use crate::sizing::traction::{InclineLimit, Limit, TractionInputs, TractionRow, TractionTable};
 
 fn limit_words(limit: Limit) -> &'static str {
     match limit {

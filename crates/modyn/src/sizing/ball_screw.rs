@@ -128,7 +128,7 @@ pub enum BallScrewError {
     NoRevolutions,
 }
 
-fn out_of_range(field: impl Into<String>, value: f64, expected: &'static str) -> BallScrewError {
+pub(crate) fn out_of_range(field: impl Into<String>, value: f64, expected: &'static str) -> BallScrewError {
     BallScrewError::OutOfRange { field: field.into(), value, expected }
 }
 
@@ -304,7 +304,7 @@ impl BallScrew {
 
     /// Eq 32, derived from eqs 25-28 (the printed eq 32 has P_m on both sides): the ratio
     /// P_m / n_m = M_m / K a motor needs for the axial force `axial_force_n` [N], with the exact
-    /// K = [`NM_PER_KW_PER_RPM`] [kW·min/rev]. `paper000::power_speed_ratio_kw_min_per_rev`
+    /// K = [`NM_PER_KW_PER_RPM`] [kW·min/rev]. `papers::seed000::table1::power_speed_ratio_kw_min_per_rev`
     /// uses the paper's 191·10².
     pub fn power_speed_ratio_kw_min_per_rev(&self, axial_force_n: f64) -> f64 {
         self.motor_torque_nm(axial_force_n) / NM_PER_KW_PER_RPM
@@ -691,12 +691,10 @@ pub fn check(screw: &BallScrew, duty: &ScrewDuty) -> Result<ScrewChecks, BallScr
     })
 }
 
-pub mod paper000;
-
 #[cfg(test)]
 mod tests {
-    use super::paper000::{INPUTS, PRINTED, Weights};
     use super::*;
+    use crate::papers::seed000::table1::{self as paper000, INPUTS, PRINTED, Weights};
 
     /// Two algebraically identical routes to one number: each is < 20 roundings of ≤ ½ ulp
     /// (1.1e-16) plus libm's tan/atan (≤ 1 ulp), so they agree to a few 1e-15; 1e-12 leaves three
@@ -1176,12 +1174,12 @@ mod tests {
         assert!(rel(INPUTS.screw_force_n(0.5, Weights::Included), by_hand + weights + 32.70848) < TOL_SAME);
         assert!(rel(INPUTS.screw_force_n(0.5, Weights::Excluded), by_hand + 32.70848) < TOL_SAME);
         // eq 23 is written a second time, apart from this module, for the report's comparison
-        // (report::paper000::eq23, from the shipped model's masses and l3): its first row less
+        // (papers::seed000::eq23, from the shipped model's masses and l3): its first row less
         // the weights is this left-hand side at the model's operating point
         let c = crate::input::builtin::trttr_demining();
         let point = c.operating_point.clone().expect("shipped with one");
-        let weights = c.modules.iter().map(|m| m.body.mass_kg).sum::<f64>() * crate::report::paper000::PAPER_G;
-        let row = crate::report::paper000::eq23(&c, &point)[0] - weights;
+        let weights = c.modules.iter().map(|m| m.body.mass_kg).sum::<f64>() * crate::papers::seed000::PAPER_G;
+        let row = crate::papers::seed000::eq23(&c, &point)[0] - weights;
         assert!(rel(row, INPUTS.eq29_lhs_n(point.qd[0])) < TOL_SAME, "{row} vs {}", INPUTS.eq29_lhs_n(point.qd[0]));
     }
 

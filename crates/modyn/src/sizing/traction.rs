@@ -1032,13 +1032,12 @@ pub fn traction_table(
 }
 
 mod inputs;
-mod paper001;
 pub use inputs::TractionInputs;
-pub use paper001::*;
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::papers::seed001::{paper_001_robot, paper_001_vertical_pipe};
     use approx::assert_relative_eq;
 
     /// Arithmetic of a few roundings: a handful of operations on O(1..100) numbers.

@@ -490,3 +490,28 @@ impl ChainEquations {
         out
     }
 }
+
+/// Lagrange's operator on a kinetic energy T(q, q̇): τ_k = d/dt ∂T/∂q̇_k − ∂T/∂q_k for the
+/// coordinates 0 … n−1 (seed 000's eq 1 without the potential, which a caller adds as ∂V/∂q_k).
+/// The route seed 000 takes by hand; [`derive_chain`] goes through M(q) and the Christoffel
+/// symbols instead.
+///
+/// ```
+/// use modyn::symbolic::{Expr, Rational, Var, lagrange};
+/// // T = ½ m (q̇0² + q0² q̇1²), a point mass in polar coordinates (q0 = r, q1 = θ, m = param 0)
+/// let m = Expr::var(Var::param(0));
+/// let (r, dr, dth) = (Expr::var(Var::q(0)), Expr::var(Var::qd(0)), Expr::var(Var::qd(1)));
+/// let t = m.mul(&dr.mul(&dr).add(&r.mul(&r).mul(&dth).mul(&dth))).scale(Rational::new(1, 2));
+/// let tau = lagrange(&t, 2);
+/// // radial: m r̈ − m r θ̇²
+/// let radial = m.mul(&Expr::var(Var::qdd(0))).sub(&m.mul(&r).mul(&dth).mul(&dth));
+/// assert_eq!(tau[0], radial);
+/// ```
+pub fn lagrange(kinetic: &Expr, n: usize) -> Vec<Expr> {
+    (0..n)
+        .map(|k| {
+            let p = kinetic.diff(Var::qd(k));
+            p.time_derivative().unwrap_or_default().sub(&kinetic.diff_q(k))
+        })
+        .collect()
+}

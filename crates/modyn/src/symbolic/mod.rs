@@ -31,7 +31,9 @@ pub mod rational;
 pub mod trace;
 pub mod vehicle;
 
-pub use derive::{ChainEquations, ChainSymbols, Param, ParamKind, SymbolicError, Symbols, chain_symbols, derive_chain};
+pub use derive::{
+    ChainEquations, ChainSymbols, Param, ParamKind, SymbolicError, Symbols, chain_symbols, derive_chain, lagrange,
+};
 pub use emit::{BadName, Entries, EomCode, Language, chain_code, emit};
 pub use expr::{Coefficient, Expr, Monomial, Poly, Var, VarKind};
 pub use print::{Notation, format_equations, format_poly, format_vehicle};

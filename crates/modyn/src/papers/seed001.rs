@@ -2,7 +2,9 @@
 //! its masses and wheels, the conditions assumed where the paper gives none, and modyn's figure
 //! beside the paper's (docs/errata.md E001-13).
 
-use super::*;
+use std::f64::consts::FRAC_PI_2;
+
+use crate::sizing::traction::*;
 
 /// Wheel torque the paper reports for a vertical pipe (section 2.3.1, SolidWorks Motion study):
 /// "approximately 2 Nm" [N·m]. The paper does not say per wheel, per motor or in total.

@@ -2,7 +2,10 @@
 //! the paper's units, and [`implications`], which works out what the
 //! printed P_m / n_m implies about the values the paper leaves out (v̇1, η_r).
 
-use super::{BallScrew, BallScrewError, PAPER_NM_PER_KW_PER_RPM, ScrewGeometry, VendorData, out_of_range};
+use crate::model::ChainState;
+use crate::sizing::ball_screw::{
+    BallScrew, BallScrewError, PAPER_NM_PER_KW_PER_RPM, ScrewGeometry, VendorData, guide_friction_n, out_of_range,
+};
 
 /// Section 4's printed inputs for the MTB SIL module.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -108,20 +111,26 @@ impl Inputs {
 
     /// Eq 30: F_f = (Σ m) g μ [N].
     pub fn guide_friction_n(&self) -> f64 {
-        super::guide_friction_n(self.total_mass_kg(), self.g_m_s2, self.guide_friction_coefficient)
+        guide_friction_n(self.total_mass_kg(), self.g_m_s2, self.guide_friction_coefficient)
     }
 
     /// Eq 29's (and eq 23's first row's) left-hand side at base speed `dv1_m_s` [m/s]:
-    /// (Σ m) v̈1 − m3 v̇1 v̇2 sin q1 − m3 (l3 + v2) v̇1 q̇1 cos q1 [N].
+    /// (Σ m) v̈1 − m3 v̇1 v̇2 sin q1 − m3 (l3 + v2) v̇1 q̇1 cos q1 [N], evaluated from the one
+    /// transcription of eq 23 ([`super::eq23_with`]) at section 4's state.
     pub fn eq29_lhs_n(&self, dv1_m_s: f64) -> f64 {
-        self.total_mass_kg() * self.ddv1_m_s2 - dv1_m_s * self.eq29_speed_coefficient_kg_s()
+        let m = self.masses_kg;
+        let params = [m[0], m[1], m[2], m[3], m[4], 0.0, 0.0, 0.0, 0.0, self.l3_m, 0.0, 0.0];
+        let state = ChainState {
+            q: vec![0.0, self.q1_rad, self.v2_m, 0.0, 0.0],
+            qd: vec![dv1_m_s, self.dq1_rad_s, self.dv2_m_s, 0.0, 0.0],
+            qdd: vec![self.ddv1_m_s2, 0.0, 0.0, 0.0, 0.0],
+        };
+        super::eq23_with(&params, &state)[0]
     }
 
-    /// ∂(LHS)/∂(−v̇1) = m3 v̇2 sin q1 + m3 (l3 + v2) q̇1 cos q1: eq 29's LHS is linear in v̇1
-    /// [kg/s].
+    /// ∂(LHS)/∂(−v̇1): eq 29's LHS is linear in v̇1 [kg/s].
     fn eq29_speed_coefficient_kg_s(&self) -> f64 {
-        let m3 = self.masses_kg[2];
-        m3 * self.dv2_m_s * self.q1_rad.sin() + m3 * (self.l3_m + self.v2_m) * self.dq1_rad_s * self.q1_rad.cos()
+        self.eq29_lhs_n(0.0) - self.eq29_lhs_n(1.0)
     }
 
     /// Eq 29 solved for the screw force: F_sb = LHS + [Σ P_i] + F_f [N].
@@ -284,6 +293,7 @@ pub fn implications(
         implied_efficiency,
         implied_base_speed,
         moment_from_printed_ratio_nm: PAPER_NM_PER_KW_PER_RPM * printed.power_speed_ratio_kw_min_per_rev,
-        moment_from_printed_ratio_exact_nm: super::NM_PER_KW_PER_RPM * printed.power_speed_ratio_kw_min_per_rev,
+        moment_from_printed_ratio_exact_nm: crate::sizing::ball_screw::NM_PER_KW_PER_RPM
+            * printed.power_speed_ratio_kw_min_per_rev,
     })
 }
