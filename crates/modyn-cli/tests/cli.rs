@@ -183,6 +183,35 @@ fn simulate_out_writes_data_and_plots_and_never_an_input() {
     assert!(std::fs::read_to_string(&trap).unwrap().contains("[initial]"), "the input survived");
 }
 
+/// Fix 2: a run that fails half-way leaves the output directory as it was (here a directory
+/// stands where the CSV would go, so the plots are written and then must not appear), and the
+/// message says the path once.
+#[test]
+fn a_failed_out_leaves_nothing_behind_and_says_why_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    std::fs::create_dir_all(out.join("case2.csv")).unwrap();
+    let o = modyn(&["simulate", MODEL, "--scenario", "scenarios/case2.toml", "--out", out.to_str().unwrap()]);
+    let err = text(&o).1;
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert_eq!(err.matches("case2.csv").count(), 1, "{err}");
+    let left: Vec<_> = std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(left, ["case2.csv"], "nothing new in --out");
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1, "no staging directory left beside it");
+    // the same for inverse, whose CSV is its first file
+    std::fs::create_dir_all(out.join("trttr-demining.json")).unwrap();
+    let o = modyn(&[
+        "inverse",
+        "models/trttr-demining.toml",
+        "--task",
+        "tasks/trttr-demining.toml",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o).1);
+    assert_eq!(std::fs::read_dir(&out).unwrap().count(), 2, "nothing new in --out");
+}
+
 /// Found by a review: each of these once aborted, hung, or wrote outside `--out`.
 #[test]
 fn simulate_refuses_what_it_cannot_hold_or_name() {

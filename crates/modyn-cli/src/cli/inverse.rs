@@ -10,7 +10,6 @@ use modyn::model::ChainModel;
 use modyn::model::Model;
 use modyn::motion::inverse::inverse;
 use modyn::report::inverse::{plot_paths, run_csv, run_json, summary_text, write_plots};
-use modyn::report::plot::png_path;
 use modyn::sim::sampling::DEFAULT_SAMPLE_DT_S;
 
 /// Output format of `modyn inverse`.
@@ -56,22 +55,15 @@ pub fn run(
         return super::emit(&text);
     };
     let stem = &task.name; // a plain file name, checked when the task was read
-    let csv_path = dir.join(format!("{stem}.csv"));
-    let json_path = dir.join(format!("{stem}.json"));
-    let plots = plot_paths(dir, stem);
-    let pngs: Vec<_> = plots.iter().map(|p| png_path(p)).collect();
-    let inputs = [model_path, task_path];
-    for p in [&csv_path, &json_path].into_iter().chain(&plots).chain(&pngs) {
-        modyn::io::ensure_not_input(p, &inputs)?;
-    }
-    modyn::io::write_atomic(&csv_path, run_csv(&run).as_bytes())?;
+    let staged = modyn::io::OutputDir::begin(dir)?;
+    modyn::io::write_atomic(&staged.path().join(format!("{stem}.csv")), run_csv(&run).as_bytes())?;
     let json = serde_json::to_string_pretty(&run_json(&chain, &task, &run))? + "\n";
-    modyn::io::write_atomic(&json_path, json.as_bytes())?;
-    let written = write_plots(&plots, &task, &run)?;
-    super::warn_if_png_lacks_text();
+    modyn::io::write_atomic(&staged.path().join(format!("{stem}.json")), json.as_bytes())?;
+    write_plots(&plot_paths(staged.path(), stem), &task, &run)?;
     let mut report = summary_text(&chain, &task, &run);
-    for p in [&csv_path, &json_path].into_iter().chain(&written) {
+    for p in staged.commit(&[model_path, task_path])? {
         report += &format!("wrote {}\n", p.display());
     }
+    super::warn_if_png_lacks_text();
     super::emit(&report)
 }

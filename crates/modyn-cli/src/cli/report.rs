@@ -5,7 +5,10 @@ use std::path::Path;
 use modyn::input::builtin;
 
 pub fn run(out: &Path) -> anyhow::Result<()> {
-    let index = modyn::report::write_report(out, &builtin::articulated_inspection())?;
+    let staged = modyn::io::OutputDir::begin(out)?;
+    let index = modyn::report::write_report(staged.path(), &builtin::articulated_inspection())?;
+    let index = staged.final_path(&index);
+    staged.commit(&[])?;
     super::warn_if_png_lacks_text();
     super::emit(&format!("wrote {}\n", index.display()))
 }

@@ -39,22 +39,14 @@ pub fn run(
         a.max_abs_residual_j,
         a.max_relative_residual
     );
-    deliver(
-        out,
-        &scenario.name,
-        format,
-        &text,
-        &summary,
-        &[model_path, scenario_path],
-        &["trajectory", "angles", "energy"],
-        |dir| write_plots(dir, &scenario.name, &scenario.name, &[Labelled { label: &v.name, vehicle: &v, run: &run }]),
-    )
+    deliver(out, &scenario.name, format, &text, &summary, &[model_path, scenario_path], |dir| {
+        write_plots(dir, &scenario.name, &scenario.name, &[Labelled { label: &v.name, vehicle: &v, run: &run }])
+    })
 }
 
 /// Sends a run's outputs where they go: without `--out`, the data to standard output and the
 /// summary to standard error; with it, `{name}.{csv|json}` and the plots `plots` writes into the
-/// directory — after checking that none of those files is one of `inputs`.
-#[allow(clippy::too_many_arguments)] // each is one piece of one command's output
+/// directory, all or nothing ([`modyn::io::OutputDir`]), none of them over one of `inputs`.
 fn deliver(
     out: Option<&Path>,
     name: &str,
@@ -62,7 +54,6 @@ fn deliver(
     text: &str,
     summary: &str,
     inputs: &[&Path],
-    plot_names: &[&str],
     plots: impl FnOnce(&Path) -> Result<Vec<std::path::PathBuf>, modyn::report::plot::PlotError>,
 ) -> anyhow::Result<()> {
     let Some(dir) = out else {
@@ -71,16 +62,11 @@ fn deliver(
         return Ok(());
     };
     let ext = if format == CsvOrJson::Csv { "csv" } else { "json" };
-    let data = dir.join(format!("{name}.{ext}"));
-    modyn::io::ensure_not_input(&data, inputs)?;
-    for plot in plot_names {
-        let svg = dir.join(format!("{name}-{plot}.svg"));
-        modyn::io::ensure_not_input(&svg, inputs)?;
-        modyn::io::ensure_not_input(&modyn::report::plot::png_path(&svg), inputs)?;
-    }
-    modyn::io::write_atomic(&data, text.as_bytes())?;
-    let mut report = format!("{summary}\nwrote {}\n", data.display());
-    for p in plots(dir)? {
+    let staged = modyn::io::OutputDir::begin(dir)?;
+    modyn::io::write_atomic(&staged.path().join(format!("{name}.{ext}")), text.as_bytes())?;
+    plots(staged.path())?;
+    let mut report = format!("{summary}\n");
+    for p in staged.commit(inputs)? {
         report += &format!("wrote {}\n", p.display());
     }
     super::warn_if_png_lacks_text();
@@ -113,7 +99,7 @@ fn chain(
         run.wall_time_s * 1e3,
         run.energy_drift
     );
-    deliver(out, &scenario.name, format, &text, &summary, &[model_path, scenario_path], &["motion", "energy"], |dir| {
+    deliver(out, &scenario.name, format, &text, &summary, &[model_path, scenario_path], |dir| {
         write_plots(dir, &scenario.name, c, &run)
     })
 }
