@@ -1,4 +1,5 @@
-//! The `modyn` command: a thin layer over the library (see `modyn --help`).
+//! The `modyn` command: a thin layer over the library (see `modyn --help`; exit codes in
+//! `cli`'s module doc).
 
 use std::process::ExitCode;
 
@@ -15,11 +16,6 @@ fn main() -> ExitCode {
             return ExitCode::from(if e.use_stderr() { 1 } else { 0 });
         }
     };
-    match cli::run(args) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(err) => {
-            eprintln!("error: {err:#}");
-            cli::exit_code_for(&err)
-        }
-    }
+    let json = args.command.wants_json();
+    cli::exit_code(cli::run(args), json)
 }

@@ -27,13 +27,28 @@ fn write(dir: &Path, name: &str, content: &str) -> PathBuf {
     p
 }
 
+/// Fix 6: the shipped model gives no warning (the paper's I_w is the wheel plus its drive's
+/// reflected inertia, each a key); a wheel heavier than m r² alone still warns.
 #[test]
-fn check_accepts_the_shipped_model_and_warns_about_the_wheel_inertia() {
+fn check_accepts_the_shipped_model_quietly_and_warns_about_an_impossible_wheel() {
     let o = modyn(&["check", MODEL, "--scenario", "scenarios/case2.toml"]);
     let (out, err) = text(&o);
     assert!(o.status.success(), "{err}");
     assert!(out.contains("ok") && out.contains("case2"), "{out}");
-    assert!(err.contains("warning") && err.contains("spin_inertia_kg_m2"), "{err}");
+    assert_eq!(err, "", "the shipped model warns about nothing");
+    let dir = tempfile::tempdir().unwrap();
+    let heavy = write(
+        dir.path(),
+        "heavy.toml",
+        &shipped_model().replace("spin_inertia_kg_m2 = 0.00015", "spin_inertia_kg_m2 = 0.01"),
+    );
+    let o = modyn(&["check", heavy.to_str().unwrap()]);
+    let err = text(&o).1;
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("warning") && err.contains("spin_inertia_kg_m2") && err.contains("drive_inertia_kg_m2"),
+        "{err}"
+    );
 }
 
 /// Each bad model gives exit code 1 and one message with file, line, key, value, expectation.

@@ -9,7 +9,7 @@ use modyn::input::model::load;
 use modyn::model::ChainModel;
 use modyn::model::{Chain, JointKind, Model};
 use modyn::samples::SplitMix64;
-use modyn::symbolic::{ChainEquations, Expr, Rational, SymbolicError, Var, derive_chain};
+use modyn::symbolic::{ChainEquations, Expr, Rational, SymbolicError, Var, derive_chain, derive_chain_within};
 
 /// The closed forms and the recursions each take a few hundred rounded flops on O(1) numbers, so
 /// they agree to ~1e-15 relative; 1e-12 relative to the largest entry of the quantity leaves
@@ -41,7 +41,7 @@ fn derived() -> &'static [(Chain, ChainEquations)] {
         chain_models()
             .into_iter()
             .map(|c| {
-                let eq = derive_chain(&c).unwrap();
+                let eq = derive_chain_within(&c, usize::MAX).unwrap();
                 (c, eq)
             })
             .collect()

@@ -247,7 +247,7 @@ mod random {
                 let mut v = paper();
                 (v.base.joint_to_axle_m, v.trailer.joint_to_axle_m, v.wheels.radius_m) = (l1, l2, r);
                 (v.base.mass_kg, v.trailer.mass_kg) = (mb, mt);
-                (v.base.yaw_inertia_kg_m2, v.trailer.yaw_inertia_kg_m2, v.wheels.spin_inertia_kg_m2) = (ib, it, iw);
+                (v.base.yaw_inertia_kg_m2, v.trailer.yaw_inertia_kg_m2, v.wheels.axle_inertia_kg_m2) = (ib, it, iw);
                 v.with_wheel_energy(if appendix { WheelEnergy::Appendix } else { WheelEnergy::Inertia })
             })
     }

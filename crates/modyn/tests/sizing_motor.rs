@@ -2,7 +2,8 @@
 //! M_m = 1.93 N·m, seed 001's smart servos (no continuous rating), a requirement nothing meets,
 //! and a duty cycle checked with each motor's own rotor inertia.
 
-use modyn::sizing::catalogue::{Catalogue, NM_PER_KGCM, rpm_to_rad_s};
+use modyn::math::units::{NM_PER_KGCM, rpm_to_rad_s};
+use modyn::sizing::catalogue::Catalogue;
 use modyn::sizing::duty::{MotorCycle, MotorSample};
 use modyn::sizing::selection::{
     Candidate, CheckKind, Fit, Limits, Requirements, Selection, SelectionError, Verdict, select, select_for_cycle,

@@ -1,76 +1,58 @@
-//! `modyn check MODEL [--scenario FILE]`.
+//! `modyn check MODEL [--scenario FILE] [--format text|json]`, `modyn check --catalogue FILE`.
 
-use std::path::Path;
+use std::path::PathBuf;
 
+use super::TextOrJson;
 use modyn::model::Model;
+use modyn::report::check::{ScenarioSummary, catalogue_text, model_text};
 
-pub fn run(model_path: &Path, scenario: Option<&Path>) -> anyhow::Result<()> {
-    let model = super::load_model(model_path)?;
-    let v = match &model {
-        Model::Vehicle(v) => v,
-        Model::Chain(c) => {
-            let mut report = format!(
-                "{}: ok — serial chain `{}`: {} module{} {} ({}), total mass {} kg, gravity {:?} m/s²\n",
-                model_path.display(),
-                c.name,
-                c.dof(),
-                if c.dof() == 1 { "" } else { "s" },
-                c.kinds(),
-                c.coordinate_names().join(", "),
-                c.total_mass_kg(),
-                c.gravity_m_s2.as_slice(),
-            );
-            let drives: Vec<String> =
-                c.modules.iter().filter_map(|m| m.drive.map(|d| format!("{} ({})", m.name, d.name()))).collect();
-            if !drives.is_empty() || c.operating_point.is_some() {
-                report += &format!(
-                    "  for sizing: drives {}; operating point {}\n",
-                    if drives.is_empty() { "none".to_string() } else { drives.join(", ") },
-                    if c.operating_point.is_some() { "given" } else { "none" }
-                );
-            }
-            if let Some(path) = scenario {
-                let sc = modyn::input::scenario::load_chain(path, c)?;
-                report += &format!(
-                    "{}: ok — chain scenario `{}`, {} s, rtol {:e}, atol {:e}\n",
-                    path.display(),
-                    sc.name,
-                    sc.t_end_s,
-                    sc.tolerances.rtol,
-                    sc.tolerances.atol
-                );
-            }
-            return super::emit(&report);
-        }
-    };
-    let mut report = format!(
-        "{}: ok — center-articulated vehicle `{}`: L1 = {} m, L2 = {} m, r = {} m, {} wheels per module, wheel energy \"{}\"\n",
-        model_path.display(),
-        v.name,
-        v.l1(),
-        v.l2(),
-        v.wheels.radius_m,
-        v.wheels.count_per_module,
-        v.wheel_energy.key(),
-    );
-    if v.wall_press.is_some() || v.traction.is_some() {
-        let given = |b: bool| if b { "given" } else { "none" };
-        report += &format!(
-            "  for traction and sizing: [wall_press] {}, [traction] {}\n",
-            given(v.wall_press.is_some()),
-            given(v.traction.is_some())
-        );
+/// The flags of `modyn check`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Model file (TOML).
+    #[arg(required_unless_present = "catalogue")]
+    pub model: Option<PathBuf>,
+    /// Also validate this scenario file against the model.
+    #[arg(long, requires = "model")]
+    pub scenario: Option<PathBuf>,
+    /// Validate a motor catalogue (the format of catalogues/motors.toml) and list the figures of
+    /// each motor that disagree with each other.
+    #[arg(long)]
+    pub catalogue: Option<PathBuf>,
+    /// Output format of errors (the report of a valid file is text).
+    #[arg(long, value_enum, default_value_t = TextOrJson::Text)]
+    pub format: TextOrJson,
+}
+
+pub fn run(a: &Args) -> anyhow::Result<()> {
+    let mut report = String::new();
+    if let Some(path) = &a.model {
+        let model = super::load_model(path)?;
+        let (chain_scenario, vehicle_scenario) = match (&a.scenario, &model) {
+            (Some(s), Model::Chain(c)) => (Some(modyn::input::scenario::load_chain(s, c)?), None),
+            (Some(s), Model::Vehicle(v)) => (None, Some(modyn::input::scenario::load(s, v)?)),
+            (None, _) => (None, None),
+        };
+        let summary = |kind, name, t_end_s, tolerances| ScenarioSummary {
+            path: a.scenario.as_deref().expect("loaded from it"),
+            kind,
+            name,
+            t_end_s,
+            tolerances,
+        };
+        let scenario = match (&chain_scenario, &vehicle_scenario) {
+            (Some(s), _) => Some(summary("chain scenario", &s.name, s.t_end_s, s.tolerances)),
+            (_, Some(s)) => Some(summary("scenario", &s.name, s.t_end_s, s.tolerances)),
+            _ => None,
+        };
+        report += &model_text(path, &model, scenario);
     }
-    if let Some(path) = scenario {
-        let s = modyn::input::scenario::load(path, v)?;
-        report += &format!(
-            "{}: ok — scenario `{}`, {} s, rtol {:e}, atol {:e}\n",
-            path.display(),
-            s.name,
-            s.t_end_s,
-            s.tolerances.rtol,
-            s.tolerances.atol
-        );
+    if let Some(path) = &a.catalogue {
+        let catalogue = modyn::input::catalogue::load(path)?;
+        for w in catalogue.consistency_warnings() {
+            eprintln!("warning: {}: {w}", path.display());
+        }
+        report += &catalogue_text(path, &catalogue);
     }
     super::emit(&report)
 }

@@ -1,7 +1,7 @@
 //! `modyn inverse MODEL --task FILE [--sample-dt-s DT] [--format csv|json|text] [--out DIR]`.
 //! The tables and plots come from `report::inverse`.
 
-use std::path::Path;
+use std::path::PathBuf;
 
 use clap::ValueEnum;
 
@@ -23,16 +23,28 @@ pub enum Format {
     Text,
 }
 
-pub fn run(
-    model_path: &Path,
-    task_path: &Path,
-    sample_dt_s: Option<f64>,
-    format: Format,
-    out: Option<&Path>,
-) -> anyhow::Result<()> {
-    if let Some(dt) = sample_dt_s.filter(|dt| !(dt.is_finite() && *dt > 0.0)) {
-        return Err(UserError(format!("--sample-dt-s {dt}: expected a positive number of seconds")).into());
-    }
+/// The flags of `modyn inverse`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Model file (TOML, kind = "chain").
+    pub model: PathBuf,
+    /// Task file (TOML): one motion law per module (docs/model-format.md, "Task files").
+    #[arg(long)]
+    pub task: PathBuf,
+    /// Output sample spacing [s] (default 0.01 s).
+    #[arg(long, allow_negative_numbers = true)]
+    pub sample_dt_s: Option<f64>,
+    /// Output format on standard output (with --out: a summary, and both CSV and JSON files).
+    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    pub format: Format,
+    /// Write the CSV, the JSON and the plots into this directory.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+pub fn run(a: &Args) -> anyhow::Result<()> {
+    super::check_sample_dt(a.sample_dt_s)?;
+    let (model_path, task_path, sample_dt_s, format) = (a.model.as_path(), a.task.as_path(), a.sample_dt_s, a.format);
     let chain = match super::load_model(model_path)? {
         Model::Chain(c) => c,
         Model::Vehicle(v) => {
@@ -46,7 +58,7 @@ pub fn run(
     };
     let task = modyn::input::task::load(task_path, &chain)?;
     let run = inverse(&ChainModel::compile(&chain), &task, sample_dt_s.unwrap_or(DEFAULT_SAMPLE_DT_S))?;
-    let Some(dir) = out else {
+    let Some(dir) = a.out.as_deref() else {
         let text = match format {
             Format::Csv => run_csv(&run),
             Format::Json => serde_json::to_string_pretty(&run_json(&chain, &task, &run))? + "\n",

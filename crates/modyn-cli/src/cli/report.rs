@@ -1,11 +1,19 @@
 //! `modyn report [--out DIR]`: every analysis on the built-in models, as files and an index.
 
-use std::path::Path;
+use std::path::PathBuf;
 
 use modyn::input::builtin;
 
-pub fn run(out: &Path) -> anyhow::Result<()> {
-    let staged = modyn::io::OutputDir::begin(out)?;
+/// The flags of `modyn report`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Output directory.
+    #[arg(long, default_value = "modyn-report")]
+    pub out: PathBuf,
+}
+
+pub fn run(a: &Args) -> anyhow::Result<()> {
+    let staged = modyn::io::OutputDir::begin(&a.out)?;
     let index = modyn::report::write_report(staged.path(), &builtin::articulated_inspection())?;
     let index = staged.final_path(&index);
     staged.commit(&[])?;

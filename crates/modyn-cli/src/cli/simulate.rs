@@ -1,22 +1,35 @@
 //! `modyn simulate MODEL --scenario FILE [--sample-dt-s DT] [--format csv|json] [--out DIR]`.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-use super::{CsvOrJson, UserError};
+use super::CsvOrJson;
 use modyn::model::Model;
 use modyn::report::vehicle::{Labelled, run_csv, run_json, write_plots};
 use modyn::sim::vehicle::simulate;
 
-pub fn run(
-    model_path: &Path,
-    scenario_path: &Path,
-    sample_dt_s: Option<f64>,
-    format: CsvOrJson,
-    out: Option<&Path>,
-) -> anyhow::Result<()> {
-    if let Some(dt) = sample_dt_s.filter(|dt| !(dt.is_finite() && *dt > 0.0)) {
-        return Err(UserError(format!("--sample-dt-s {dt}: expected a positive number of seconds")).into());
-    }
+/// The flags of `modyn simulate`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Model file (TOML).
+    pub model: PathBuf,
+    /// Scenario file (TOML): initial state, inputs, span, tolerances.
+    #[arg(long)]
+    pub scenario: PathBuf,
+    /// Output sample spacing [s] (default: the scenario's, else 0.01 s).
+    #[arg(long, allow_negative_numbers = true)]
+    pub sample_dt_s: Option<f64>,
+    /// Output format of the time series.
+    #[arg(long, value_enum, default_value_t = CsvOrJson::Csv)]
+    pub format: CsvOrJson,
+    /// Write the series and the plots into this directory instead of standard output.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+pub fn run(a: &Args) -> anyhow::Result<()> {
+    super::check_sample_dt(a.sample_dt_s)?;
+    let (model_path, scenario_path, sample_dt_s, format, out) =
+        (a.model.as_path(), a.scenario.as_path(), a.sample_dt_s, a.format, a.out.as_deref());
     let v = match super::load_model(model_path)? {
         Model::Vehicle(v) => v,
         Model::Chain(c) => return chain(&c, model_path, scenario_path, sample_dt_s, format, out),

@@ -1,7 +1,7 @@
 //! `modyn size MODEL [--task FILE] [--catalogue FILE] [--safety-factor S] [--max-inertia-ratio R]
 //! [--format text|json]`.
 
-use std::path::Path;
+use std::path::PathBuf;
 
 use super::{TextOrJson, UserError};
 use modyn::model::{ChainModel, Model};
@@ -12,34 +12,44 @@ use modyn::sizing::chain::size_chain;
 use modyn::sizing::selection::Limits;
 use modyn::sizing::wheel_motor::size_wheel_motor;
 
-/// What `modyn size` was asked.
-pub struct Options<'a> {
-    pub model: &'a Path,
-    pub task: Option<&'a Path>,
-    pub catalogue: Option<&'a Path>,
+/// The flags of `modyn size`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Model file (TOML: a chain with [modules.drive] tables, or the vehicle with wall-press
+    /// and traction tables).
+    pub model: PathBuf,
+    /// Task file (TOML): size every drive along it.
+    #[arg(long)]
+    pub task: Option<PathBuf>,
+    /// Motor catalogue (TOML, the format of catalogues/motors.toml); default: the built-in one.
+    #[arg(long)]
+    pub catalogue: Option<PathBuf>,
+    /// Torque safety factor ≥ 1 (default 1.5).
+    #[arg(long, allow_negative_numbers = true)]
     pub safety_factor: Option<f64>,
+    /// Largest load-to-rotor inertia ratio (default 10).
+    #[arg(long, allow_negative_numbers = true)]
     pub max_inertia_ratio: Option<f64>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = TextOrJson::Text)]
     pub format: TextOrJson,
 }
 
-pub fn run(o: &Options) -> anyhow::Result<()> {
-    let model = super::load_model(o.model)?;
-    let cat = match o.catalogue {
+pub fn run(o: &Args) -> anyhow::Result<()> {
+    let model = super::load_model(&o.model)?;
+    let cat = match o.catalogue.as_deref() {
         Some(path) => modyn::input::catalogue::load(path)?,
         None => modyn::input::builtin::catalogue(),
     };
-    for w in cat.consistency_warnings() {
-        eprintln!("warning: catalogue: {w}");
-    }
     let defaults = Limits::default();
     let limits = Limits {
         safety_factor: o.safety_factor.unwrap_or(defaults.safety_factor),
         max_inertia_ratio: o.max_inertia_ratio.unwrap_or(defaults.max_inertia_ratio),
     };
     let at = |e: &dyn std::fmt::Display| UserError(format!("{}: {e}", o.model.display()));
-    let text = match model {
+    let (text, shortfalls) = match model {
         Model::Chain(chain) => {
-            let run = match o.task {
+            let run = match o.task.as_deref() {
                 Some(path) => {
                     let task = modyn::input::task::load(path, &chain)?;
                     Some(inverse(&ChainModel::compile(&chain), &task, DEFAULT_SAMPLE_DT_S)?)
@@ -47,21 +57,27 @@ pub fn run(o: &Options) -> anyhow::Result<()> {
                 None => None,
             };
             let sizing = size_chain(&chain, run.as_ref(), &cat, &limits).map_err(|e| UserError(e.to_string()))?;
-            match o.format {
+            let text = match o.format {
                 TextOrJson::Text => chain_text(&chain, &sizing),
                 TextOrJson::Json => serde_json::to_string_pretty(&chain_json(&chain, &sizing))? + "\n",
-            }
+            };
+            (text, sizing.shortfalls())
         }
         Model::Vehicle(v) => {
             if o.task.is_some() {
                 return Err(at(&"--task is for serial chains (a motion task per module)").into());
             }
             let sizing = size_wheel_motor(&v, &cat, &limits).map_err(|e| at(&e))?;
-            match o.format {
+            let text = match o.format {
                 TextOrJson::Text => wheel_motor_text(&sizing),
                 TextOrJson::Json => serde_json::to_string_pretty(&wheel_motor_json(&sizing))? + "\n",
-            }
+            };
+            (text, sizing.shortfalls())
         }
     };
-    super::emit(&text)
+    super::emit(&text)?;
+    if shortfalls.is_empty() {
+        return Ok(());
+    }
+    Err(super::DoesNotFit(shortfalls.join("; ")).into())
 }

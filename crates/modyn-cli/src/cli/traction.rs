@@ -8,16 +8,14 @@
 //! be given (a = 0 and all wheels driven unless the flags say otherwise). No fallback to assumed
 //! values: a missing table is an error that says what to add.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use clap::ValueEnum;
 
 use super::{TextOrJson, UserError};
-use modyn::model::{DrivenWheels, Model, TractionSetup, Vehicle};
-use modyn::papers::seed001::{PAPER_001_WHEEL_TORQUE_NM, paper_001_vertical_pipe};
-use modyn::report::table::{fmt, text_table};
-use modyn::report::traction::{HEADER, LEGEND, row_cells, steepest_sentence, vertical_pipe_sentences};
-use modyn::sizing::traction::{TractionError, TractionInputs, TractionRobot};
+use modyn::model::{DrivenWheels, Model};
+use modyn::report::traction::{verb_json, verb_text};
+use modyn::sizing::traction::{TractionError, TractionInputs, TractionOverrides};
 
 /// Which wheels the motors drive (`--driven`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -93,44 +91,18 @@ fn refused(model_path: &Path, e: TractionError) -> UserError {
     }
 }
 
-/// The model's tables with the flags' overrides.
-fn inputs(model_path: &Path, vehicle: &Vehicle, flags: &Flags) -> Result<TractionInputs, UserError> {
-    let Some(wall_press) = vehicle.wall_press else {
-        return Err(UserError(format!(
-            "{}: no `[wall_press]` table; add one with spring_stiffness_n_per_m, spring_compression_m, \
-             pivot_to_rod_joint_m, rod_joint_to_wheel_m, arm_angle_deg, rod_angle_deg and \
-             slider_friction_coefficient (docs/model-format.md, \"Wall press and traction\")",
-            model_path.display()
-        )));
-    };
-    let setup = vehicle.traction;
-    let friction = flags.friction.or(setup.map(|s| s.friction_coefficient));
-    let rolling = flags.rolling_resistance.or(setup.map(|s| s.rolling_resistance_coefficient));
-    let torque = flags.max_wheel_torque_nm.or(setup.map(|s| s.max_wheel_torque_nm));
-    let (Some(friction), Some(rolling), Some(torque)) = (friction, rolling, torque) else {
-        return Err(UserError(format!(
-            "{}: no `[traction]` table; add one with friction_coefficient, rolling_resistance_coefficient and \
-             max_wheel_torque_nm (optional: acceleration_m_s2, driven; docs/model-format.md, \"Wall press and \
-             traction\"), or give --friction, --rolling-resistance and --max-wheel-torque-nm",
-            model_path.display()
-        )));
-    };
-    let setup = TractionSetup {
-        friction_coefficient: friction,
-        rolling_resistance_coefficient: rolling,
-        acceleration_m_s2: flags.acceleration_m_s2.or(setup.map(|s| s.acceleration_m_s2)).unwrap_or(0.0),
-        driven: flags.driven.map(DrivenWheels::from).or(setup.map(|s| s.driven)).unwrap_or(DrivenWheels::All),
-        max_wheel_torque_nm: torque,
-    };
-    Ok(TractionInputs {
-        robot: TractionRobot::from_vehicle(vehicle),
-        conditions: setup.conditions(),
-        wall_press,
-        max_wheel_torque_nm: torque,
-    })
+/// The flags of `modyn traction`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Model file (TOML, kind = "center-articulated").
+    pub model: PathBuf,
+    /// Inclination, conditions and output format.
+    #[command(flatten)]
+    pub flags: Flags,
 }
 
-pub fn run(model_path: &Path, flags: &Flags) -> anyhow::Result<()> {
+pub fn run(a: &Args) -> anyhow::Result<()> {
+    let (model_path, flags) = (a.model.as_path(), &a.flags);
     let vehicle = match super::load_model(model_path)? {
         Model::Vehicle(v) => v,
         Model::Chain(c) => {
@@ -143,64 +115,20 @@ pub fn run(model_path: &Path, flags: &Flags) -> anyhow::Result<()> {
             .into());
         }
     };
-    let inputs = inputs(model_path, &vehicle, flags)?;
+    let overrides = TractionOverrides {
+        friction_coefficient: flags.friction,
+        rolling_resistance_coefficient: flags.rolling_resistance,
+        acceleration_m_s2: flags.acceleration_m_s2,
+        driven: flags.driven.map(DrivenWheels::from),
+        max_wheel_torque_nm: flags.max_wheel_torque_nm,
+    };
+    let inputs = TractionInputs::with_overrides(&vehicle, &overrides)
+        .map_err(|e| UserError(format!("{}: {e}", model_path.display())))?;
     let refused = |e| refused(model_path, e);
     let table = inputs.table(flags.step_deg).map_err(refused)?;
     let row = flags.incline_deg.map(|d| inputs.row(d)).transpose().map_err(refused)?;
-    let vertical = table.rows.last().expect("the table ends at 90°");
-    match flags.format {
-        TextOrJson::Json => {
-            let mut doc = serde_json::to_value(&table)?;
-            let obj = doc.as_object_mut().expect("a struct serializes to an object");
-            if let Some(row) = row {
-                obj.remove("rows");
-                obj.remove("step_deg");
-                obj.insert("row".into(), serde_json::to_value(row)?);
-            }
-            obj.insert("model".into(), vehicle.name.clone().into());
-            obj.insert("steepest_incline_deg".into(), serde_json::to_value(table.incline_limit.steepest_deg())?);
-            obj.insert("limited_by".into(), serde_json::to_value(table.incline_limit.limited_by())?);
-            obj.insert(
-                "vertical_pipe".into(),
-                serde_json::json!({
-                    "min_press_force_per_leg_n": vertical.min_press_force_per_leg_n,
-                    "min_press_wheel_torque_nm": vertical.min_press_wheel_torque_nm,
-                    "paper_wheel_torque_nm": PAPER_001_WHEEL_TORQUE_NM,
-                    "paper_robot_modyn_wheel_torque_nm": paper_001_vertical_pipe().all_driven.wheel_torque_nm,
-                }),
-            );
-            super::emit(&(serde_json::to_string_pretty(&doc)? + "\n"))
-        }
-        TextOrJson::Text => {
-            let (r, c, p) = (&table.robot, &table.conditions, &table.wall_press);
-            let mut text = format!(
-                "model `{}`: wheel traction in a pipe inclined at γ (seed 001, section 3.3)\n\
-                 m = {} kg (m_b = {} kg, m_t = {} kg), r = {} m, {} wheels per module on two legs\n\
-                 μ = {}, C_rr = {}, a = {} m/s², driven: {}, τ_max = {} N·m per driven wheel\n\
-                 wall press per leg: F_n = c k x = {} N, c = {} (k = {} N/m, x = {} m)\n\n",
-                vehicle.name,
-                r.mass_kg(),
-                r.base_mass_kg,
-                r.trailer_mass_kg,
-                r.wheel_radius_m,
-                r.wheels_per_module,
-                c.friction_coefficient,
-                c.rolling_resistance_coefficient,
-                c.acceleration_m_s2,
-                c.driven.name(),
-                table.max_wheel_torque_nm,
-                fmt(p.press_force_n()),
-                fmt(table.mechanism_constant),
-                p.spring_stiffness_n_per_m,
-                p.spring_compression_m,
-            );
-            let rows: Vec<Vec<String>> = match &row {
-                Some(row) => vec![row_cells(row)],
-                None => table.rows.iter().map(row_cells).collect(),
-            };
-            text += &text_table(&HEADER, &rows);
-            text += &format!("\n{LEGEND}\n\n{}\n\n{}\n", steepest_sentence(&table), vertical_pipe_sentences(vertical));
-            super::emit(&text)
-        }
-    }
+    super::emit(&match flags.format {
+        TextOrJson::Json => serde_json::to_string_pretty(&verb_json(&vehicle, &table, row.as_ref()))? + "\n",
+        TextOrJson::Text => verb_text(&vehicle, &table, row.as_ref()),
+    })
 }

@@ -42,6 +42,24 @@ pub const PHI_B: usize = 4;
 /// Index of φ_t (trailer wheel angle) in q.
 pub const PHI_T: usize = 5;
 
+/// Names of a state of the vehicle as a user gives it: the pose (φ_t does not matter) and the
+/// independent rates η̇ = [φ̇_b, θ̇].
+pub const STATE_NAMES: [&str; 7] = ["x_b", "y_b", "psi_b", "theta", "phi_b", "phi_b_dot", "theta_dot"];
+
+/// The pose q and rates η̇ from (name, value) pairs named by [`STATE_NAMES`] (others are
+/// ignored; missing ones are 0).
+pub fn state_from(values: &[(String, f64)]) -> (SVector<f64, 6>, Vector2<f64>) {
+    let (mut q, mut eta_dot) = (SVector::<f64, 6>::zeros(), Vector2::zeros());
+    for (name, value) in values {
+        match STATE_NAMES.iter().position(|n| n == name) {
+            Some(k @ 0..=4) => q[[X, Y, PSI, THETA, PHI_B][k]] = *value,
+            Some(k) => eta_dot[k - 5] = *value,
+            None => {}
+        }
+    }
+    (q, eta_dot)
+}
+
 /// Position of the trailer's axle centre (eq 5): p_b + R(ψ_b) [−L1, 0] + R(ψ_b + θ) [−L2, 0] [m].
 pub fn trailer_position<D: DualNum<Primitive = f64> + Copy>(v: &Vehicle, q: &SVector<D, 6>) -> [D; 2] {
     let (s1, c1) = q[PSI].sin_cos();
@@ -162,6 +180,8 @@ pub fn constraint_jacobian_rate(
 pub struct VehicleEom {
     /// q [m, m, rad, rad, rad, rad].
     pub q: SVector<f64, 6>,
+    /// η̇ = [φ̇_b, θ̇].
+    pub eta_dot: Vector2<f64>,
     /// q̇ = J η̇.
     pub qd: SVector<f64, 6>,
     /// M(q) (6 × 6).
@@ -187,6 +207,7 @@ pub fn eom(v: &Vehicle, q: &SVector<f64, 6>, eta_dot: &Vector2<f64>) -> Result<V
     let coriolis = coriolis_matrix(v, q, &qd);
     Ok(VehicleEom {
         q: *q,
+        eta_dot: *eta_dot,
         qd,
         reduced_mass_matrix: reduced_mass_matrix(&mass, &jac),
         reduced_coriolis_matrix: reduced_coriolis_matrix(&mass, &coriolis, &jac, &jac_rate),

@@ -39,7 +39,8 @@ use toml::Spanned;
 
 use super::source::{InputError, LoadError, SourceFile};
 use super::values::{Expect, checked};
-use crate::sizing::catalogue::{Catalogue, Motor, MotorKind, NM_PER_KGCM, rpm_to_rad_s};
+use crate::math::units::{NM_PER_KGCM, rpm_to_rad_s};
+use crate::sizing::catalogue::{Catalogue, Motor, MotorKind};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]

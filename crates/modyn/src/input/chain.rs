@@ -37,6 +37,8 @@ struct ChainModuleFile {
     inertia_kg_m2: Spanned<Vec<Spanned<f64>>>,
     inertia_products_kg_m2: Option<Spanned<Vec<Spanned<f64>>>>,
     drive: Option<DriveFile>,
+    travel_m: Option<Spanned<Vec<Spanned<f64>>>>,
+    travel_deg: Option<Spanned<Vec<Spanned<f64>>>>,
 }
 
 /// An axis shorter than this is refused (it has no direction to normalise).
@@ -83,6 +85,30 @@ fn name_problem(name: &str) -> Option<&'static str> {
         return Some("a module name must not end in `_dot` or `_ddot`: those suffixes name its coordinate's rates");
     }
     None
+}
+
+/// A module's travel: `travel_m = [lowest, highest]` for a translation, `travel_deg` for a
+/// rotation (stored in radians), lowest < highest, both finite.
+fn travel(source: &SourceFile, i: usize, m: &ChainModuleFile) -> Result<Option<[f64; 2]>, InputError> {
+    let (given, wrong, scale) = match m.kind {
+        JointKind::Translation => (&m.travel_m, (&m.travel_deg, "travel_deg", "travel_m", "translation"), 1.0),
+        JointKind::Rotation => (&m.travel_deg, (&m.travel_m, "travel_m", "travel_deg", "rotation"), 1f64.to_radians()),
+    };
+    if let (Some(v), name, right, kind) = wrong {
+        return Err(source.value_error(
+            v.span(),
+            &format!("modules[{i}].{name}"),
+            format!("a {kind} module's travel is `{right}`"),
+        ));
+    }
+    let Some(v) = given else { return Ok(None) };
+    let key = format!("modules[{i}].{}", if m.kind == JointKind::Translation { "travel_m" } else { "travel_deg" });
+    let expected = "expected [lowest, highest], two finite numbers with lowest < highest";
+    let items = v.get_ref();
+    if items.len() != 2 || items.iter().any(|x| !x.get_ref().is_finite()) || items[0].get_ref() >= items[1].get_ref() {
+        return Err(source.value_error(v.span(), &key, expected));
+    }
+    Ok(Some([items[0].get_ref() * scale, items[1].get_ref() * scale]))
 }
 
 /// Validates a chain file.
@@ -162,6 +188,7 @@ pub(crate) fn parse(source: &SourceFile) -> Result<(Chain, Vec<Warning>), InputE
             }
         }
         let drive = m.drive.as_ref().map(|d| drive(source, &format!("modules[{i}]"), m.kind, d)).transpose()?;
+        let travel = travel(source, i, m)?;
         modules.push(ChainModule {
             name: name.clone(),
             kind: m.kind,
@@ -172,6 +199,7 @@ pub(crate) fn parse(source: &SourceFile) -> Result<(Chain, Vec<Warning>), InputE
             placement_rotation,
             body: Body { mass_kg, com_m, inertia_kg_m2: inertia },
             drive,
+            travel,
         });
     }
     let mut warnings = Vec::new();

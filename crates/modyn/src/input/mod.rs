@@ -4,6 +4,7 @@
 //! the layers below receive only valid descriptions; every complaint is one [`InputError`]
 //! naming the file, line, column, key path, value and what was expected.
 
+pub mod assignments;
 pub mod builtin;
 pub mod catalogue;
 mod chain;

@@ -192,6 +192,25 @@ pub fn parse(source: &SourceFile, chain: &Chain) -> Result<Task, InputError> {
         }
         initial[index] = x;
     }
+    for (index, module) in chain.modules.iter().enumerate() {
+        let (lowest, highest, span, key) = match motion_of[index] {
+            Some(k) => {
+                let (m, f) = (&motions[k], file.motions.as_ref().map(|ms| &ms[k]));
+                (m.from.min(m.to), m.from.max(m.to), f.map(|f| f.to.span()), format!("motions[{k}].to"))
+            }
+            None => {
+                let given = file.initial.as_ref().and_then(|i| i.get(&module.name));
+                (initial[index], initial[index], given.map(|v| v.span()), format!("initial.{}", module.name))
+            }
+        };
+        if let Some(problem) = module.travel_problem(lowest, highest) {
+            let message = format!("{problem}; keep the task inside the module's travel (or change the model's)");
+            return Err(match span {
+                Some(span) => source.value_error(span, &key, message),
+                None => source.error_at(0, None, message),
+            });
+        }
+    }
     Ok(Task {
         name: source.output_name(file.name, "task")?,
         description: file.description.unwrap_or_default(),

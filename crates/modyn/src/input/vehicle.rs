@@ -39,6 +39,7 @@ struct WheelsFile {
     radius_m: Spanned<f64>,
     mass_kg: Spanned<f64>,
     spin_inertia_kg_m2: Spanned<f64>,
+    drive_inertia_kg_m2: Option<Spanned<f64>>,
     count_per_module: Spanned<i64>,
 }
 
@@ -75,28 +76,25 @@ pub(crate) fn parse(source: &SourceFile) -> Result<(Vehicle, Vec<Warning>), Inpu
             "expected a whole number of wheels per module between 1 and 64",
         ));
     }
-    let wheels = Wheels {
-        radius_m: checked(source, "wheels.radius_m", "radius [m]", &w.radius_m, Expect::Positive)?,
-        mass_kg: checked(source, "wheels.mass_kg", "mass [kg]", &w.mass_kg, Expect::Positive)?,
-        spin_inertia_kg_m2: checked(
-            source,
-            "wheels.spin_inertia_kg_m2",
-            "moment of inertia [kg·m²]",
-            &w.spin_inertia_kg_m2,
-            Expect::NonNegative,
-        )?,
-        count_per_module: count as u32,
+    let inertia = |key: &str, v: &Spanned<f64>| {
+        checked(source, &format!("wheels.{key}"), "moment of inertia [kg·m²]", v, Expect::NonNegative)
     };
+    let radius_m = checked(source, "wheels.radius_m", "radius [m]", &w.radius_m, Expect::Positive)?;
+    let mass_kg = checked(source, "wheels.mass_kg", "mass [kg]", &w.mass_kg, Expect::Positive)?;
+    let spin = inertia("spin_inertia_kg_m2", &w.spin_inertia_kg_m2)?;
+    let drive = w.drive_inertia_kg_m2.as_ref().map(|v| inertia("drive_inertia_kg_m2", v)).transpose()?;
     let mut warnings = Vec::new();
     // A wheel of mass m and radius r has I ≤ m r² (all mass on the rim).
-    let rim = wheels.mass_kg * wheels.radius_m.powi(2);
-    if wheels.spin_inertia_kg_m2 > rim {
+    let rim = mass_kg * radius_m.powi(2);
+    if spin > rim {
         warnings.push(Warning(format!(
-            "wheels.spin_inertia_kg_m2 = {} exceeds m r² = {rim:.3e} kg·m², the most a wheel of {} kg and \
-             radius {} m can have; physical only if it includes the reflected inertia of the drive",
-            wheels.spin_inertia_kg_m2, wheels.mass_kg, wheels.radius_m
+            "wheels.spin_inertia_kg_m2 = {spin} exceeds m r² = {rim:.3e} kg·m², the most a wheel of {mass_kg} kg and \
+             radius {radius_m} m can have; if it includes the drive's reflected inertia, give that part as \
+             wheels.drive_inertia_kg_m2"
         )));
     }
+    let wheels =
+        Wheels { radius_m, mass_kg, axle_inertia_kg_m2: spin + drive.unwrap_or(0.0), count_per_module: count as u32 };
     let vehicle = Vehicle {
         name: file.name.unwrap_or_else(|| file_stem(source, "model")),
         base,

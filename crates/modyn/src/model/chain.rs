@@ -49,6 +49,44 @@ pub struct ChainModule {
     pub body: Body,
     /// The transmission from its motor, if the file describes one (for drive sizing).
     pub drive: Option<Drive>,
+    /// The range q may span, [lowest, highest] [m | rad] (a stroke or joint limits); None:
+    /// unlimited, except that a ball screw's travel spans at most its unsupported length.
+    pub travel: Option<[f64; 2]>,
+}
+
+impl ChainModule {
+    /// Why a motion over positions `lowest ..= highest` [m | rad] does not fit this module's
+    /// travel (its `travel`, or a ball screw's unsupported length), if it does not. (Every
+    /// motion law is monotone, so a move's positions span from .. to.)
+    pub fn travel_problem(&self, lowest: f64, highest: f64) -> Option<String> {
+        let shown = |x: f64| match self.kind {
+            JointKind::Rotation => format!("{}°", crate::math::units::shortest(x.to_degrees())),
+            JointKind::Translation => format!("{} m", crate::math::units::shortest(x)),
+        };
+        if let Some([lo, hi]) = self.travel
+            && (lowest < lo || highest > hi)
+        {
+            return Some(format!(
+                "module `{}` moves over {} .. {}, outside its travel {} .. {}",
+                self.name,
+                shown(lowest),
+                shown(highest),
+                shown(lo),
+                shown(hi)
+            ));
+        }
+        if let Some(Drive::BallScrew { vendor, .. }) = &self.drive
+            && let Some(length) = vendor.unsupported_length_m.filter(|&l| highest - lowest > l)
+        {
+            return Some(format!(
+                "module `{}` moves {} on a ball screw of unsupported length {}",
+                self.name,
+                shown(highest - lowest),
+                shown(length)
+            ));
+        }
+        None
+    }
 }
 
 /// A state of a chain: one value of q, q̇ and q̈ per module [m | rad, per s, per s²].
@@ -106,6 +144,19 @@ impl Chain {
             .iter()
             .flat_map(|m| [m.name.clone(), format!("{}_dot", m.name), format!("{}_ddot", m.name)])
             .collect()
+    }
+
+    /// The state with the given (name, value) pairs, names from [`Chain::state_names`] (others
+    /// are ignored; missing ones are 0).
+    pub fn state_from(&self, values: &[(String, f64)]) -> ChainState {
+        let names = self.state_names();
+        let mut state = ChainState::zero(self.dof());
+        for (name, value) in values {
+            if let Some(k) = names.iter().position(|n| n == name) {
+                Chain::assign(&mut state, k, *value);
+            }
+        }
+        state
     }
 
     /// Sets the state variable `state_names()[k]` of `state` to `value`.

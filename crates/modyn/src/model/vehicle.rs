@@ -53,8 +53,10 @@ pub struct Wheels {
     pub radius_m: f64,
     /// Mass of one wheel [kg]; enters the dynamics only with [`WheelEnergy::Appendix`].
     pub mass_kg: f64,
-    /// Moment of inertia of one wheel about its axle [kg·m²].
-    pub spin_inertia_kg_m2: f64,
+    /// Moment of inertia about one wheel's axle of everything spinning with it: the wheel
+    /// (`[wheels] spin_inertia_kg_m2`, at most m r²) plus its drive's rotor and gearing
+    /// reflected to the axle (`drive_inertia_kg_m2`) — the paper's I_w [kg·m²].
+    pub axle_inertia_kg_m2: f64,
     /// Wheels on each module, all spinning at the module's wheel rate.
     pub count_per_module: u32,
 }
@@ -92,7 +94,7 @@ impl Vehicle {
     /// Coefficient k_w of ½ k_w (φ̇_b² + φ̇_t²), the wheels' kinetic energy [kg·m²].
     pub fn wheel_energy_coefficient(&self) -> f64 {
         match self.wheel_energy {
-            WheelEnergy::Inertia => f64::from(self.wheels.count_per_module) * self.wheels.spin_inertia_kg_m2,
+            WheelEnergy::Inertia => f64::from(self.wheels.count_per_module) * self.wheels.axle_inertia_kg_m2,
             WheelEnergy::Appendix => 2.0 * self.wheels.mass_kg,
         }
     }

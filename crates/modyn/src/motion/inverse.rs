@@ -165,6 +165,14 @@ pub enum InverseError {
         /// Its modules.
         chain_modules: Vec<String>,
     },
+    /// A module's motion leaves its travel.
+    #[error("task `{task}`: {problem}")]
+    OutOfTravel {
+        /// The task's name.
+        task: String,
+        /// Which module, and how far.
+        problem: String,
+    },
 }
 
 /// The state, the forces and the power at one time, for one chain; allocates nothing per call.
@@ -360,6 +368,15 @@ fn check_task_fits(chain: &Chain, task: &Task) -> Result<(), InverseError> {
             chain: chain.name.clone(),
             chain_modules: names.iter().map(|s| s.to_string()).collect(),
         });
+    }
+    for (i, module) in chain.modules.iter().enumerate() {
+        let (lowest, highest) = match task.motion_of(i) {
+            Some(m) => (m.from.min(m.to), m.from.max(m.to)),
+            None => (task.initial[i], task.initial[i]),
+        };
+        if let Some(problem) = module.travel_problem(lowest, highest) {
+            return Err(InverseError::OutOfTravel { task: task.name.clone(), problem });
+        }
     }
     Ok(())
 }

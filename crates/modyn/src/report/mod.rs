@@ -1,6 +1,8 @@
 //! Reports: tables, plots, and the report directory `modyn report` writes.
 
 pub mod chain;
+pub mod check;
+pub mod eom;
 pub mod inverse;
 pub mod paper000;
 pub mod paper000_eom;

@@ -10,12 +10,13 @@ use super::plot::{Figure, Panel, Series, write_svg_and_png};
 use super::vehicle::ReportError;
 use crate::input::SourceFile;
 use crate::input::builtin::TASKS;
+use crate::math::units::rad_s_to_rpm;
 use crate::model::drive::Drive;
 use crate::model::{Chain, ChainModel, ChainState};
 use crate::motion::inverse::{InverseRun, inverse};
 use crate::papers::seed000::table1 as paper000;
 use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
-use crate::sizing::catalogue::{Catalogue, Motor, rad_s_to_rpm};
+use crate::sizing::catalogue::{Catalogue, Motor, consistency_warnings};
 use crate::sizing::chain::{ChainSizing, DriveDuty, SizingError, guide_friction_n, motion_sign, size_chain};
 use crate::sizing::selection::{Candidate, Limits, Requirements, Selection, select};
 use crate::sizing::wheel_motor::WheelMotorSizing;
@@ -43,7 +44,7 @@ pub fn selection_json(s: &Selection) -> Value {
 /// Table 1's keys (`friction_force_n`, `dwell_angle_deg`, `power_speed_ratio_kw_min_per_rev`,
 /// `driving_moment_nm`) and `selected_motor`.
 pub fn chain_json(chain: &Chain, sizing: &ChainSizing) -> Value {
-    let mut out = json!({ "model": chain.name });
+    let mut out = json!({ "model": chain.name, "shortfalls": sizing.shortfalls() });
     if let Some((p, sel)) = &sizing.at_point {
         let s = selection_json(sel);
         out["friction_force_n"] = json!(p.friction_force_n);
@@ -78,10 +79,16 @@ pub fn choice_text(s: &Selection) -> String {
             for c in &best.checks {
                 t += &format!("    {c}\n");
             }
-            let others: Vec<String> =
-                s.feasible.iter().skip(1).take(4).map(|c| format!("{} ({:?})", c.motor.name, c.fit())).collect();
+            let shown = &s.feasible[..s.feasible.len().min(5)];
+            let others: Vec<String> = shown[1..].iter().map(|c| format!("{} ({:?})", c.motor.name, c.fit())).collect();
             if !others.is_empty() {
                 t += &format!("  also feasible: {}\n", others.join(", "));
+            }
+            // the catalogue's doubts about the motors shown, and only those (fix 6)
+            for c in shown {
+                for w in consistency_warnings(c.motor) {
+                    t += &format!("  note: {w}\n");
+                }
             }
             t
         }
@@ -127,17 +134,7 @@ pub fn chain_text(chain: &Chain, sizing: &ChainSizing) -> String {
         if let Some(s) = &d.screw {
             for (name, check) in s.all() {
                 match check {
-                    Ok(c) => {
-                        let (rel, verdict) = if c.pass { ("within", "pass") } else { ("beyond", "FAIL") };
-                        t += &format!(
-                            "    screw {name}: {:.4} {} {rel} the limit {:.4} {} (margin {:.1} %): {verdict}\n",
-                            c.value,
-                            c.unit,
-                            c.limit,
-                            c.unit,
-                            100.0 * c.margin
-                        );
-                    }
+                    Ok(c) => t += &format!("    screw {name}: {c}\n"),
                     Err(e) => t += &format!("    screw {name}: {e}\n"),
                 }
             }
@@ -164,6 +161,7 @@ pub fn wheel_motor_text(w: &WheelMotorSizing) -> String {
 pub fn wheel_motor_json(w: &WheelMotorSizing) -> Value {
     json!({
         "model": w.model,
+        "shortfalls": w.shortfalls(),
         "wheel_torque_nm": w.wheel_torque_nm,
         "press_force_per_leg_n": w.press_force_per_leg_n,
         "selected_motor": w.selection.best().ok().map(|c| c.motor.name.clone()),

@@ -8,7 +8,7 @@ use super::plot::{Figure, Panel, PlotError, Series, write_svg_and_png};
 use super::table::{csv_optional, fmt, markdown};
 use super::vehicle::ReportError;
 use crate::model::Vehicle;
-use crate::papers::seed001::paper_001_vertical_pipe;
+use crate::papers::seed001::{PAPER_001_WHEEL_TORQUE_NM, paper_001_vertical_pipe};
 use crate::sizing::catalogue::Catalogue;
 use crate::sizing::selection::Limits;
 use crate::sizing::traction::{InclineLimit, Limit, TractionInputs, TractionRow, TractionTable};
@@ -304,6 +304,67 @@ fn wheel_motor_sentence(torque_nm: f64, catalogue: &Catalogue) -> Result<String,
          requirement, as the paper gives no design speed): {best}{paper}.\n\n",
         limits.safety_factor
     ))
+}
+
+/// `modyn traction` as JSON: the table (or the one row at `row`'s inclination), the steepest
+/// inclination and the vertical pipe beside the paper's figure.
+pub fn verb_json(vehicle: &Vehicle, table: &TractionTable, row: Option<&TractionRow>) -> serde_json::Value {
+    let vertical = table.rows.last().expect("the table ends at 90°");
+    let mut doc = serde_json::to_value(table).expect("a table serializes");
+    let obj = doc.as_object_mut().expect("a struct serializes to an object");
+    if let Some(row) = row {
+        obj.remove("rows");
+        obj.remove("step_deg");
+        obj.insert("row".into(), serde_json::to_value(row).expect("a row serializes"));
+    }
+    obj.insert("model".into(), vehicle.name.clone().into());
+    obj.insert("steepest_incline_deg".into(), serde_json::json!(table.incline_limit.steepest_deg()));
+    obj.insert("limited_by".into(), serde_json::to_value(table.incline_limit.limited_by()).expect("serializes"));
+    obj.insert(
+        "vertical_pipe".into(),
+        serde_json::json!({
+            "min_press_force_per_leg_n": vertical.min_press_force_per_leg_n,
+            "min_press_wheel_torque_nm": vertical.min_press_wheel_torque_nm,
+            "paper_wheel_torque_nm": PAPER_001_WHEEL_TORQUE_NM,
+            "paper_robot_modyn_wheel_torque_nm": paper_001_vertical_pipe().all_driven.wheel_torque_nm,
+        }),
+    );
+    doc
+}
+
+/// `modyn traction` as text: the inputs, the table (or the one row), the legend, the steepest
+/// inclination and the vertical pipe.
+pub fn verb_text(vehicle: &Vehicle, table: &TractionTable, row: Option<&TractionRow>) -> String {
+    let (r, c, p) = (&table.robot, &table.conditions, &table.wall_press);
+    let vertical = table.rows.last().expect("the table ends at 90°");
+    let mut text = format!(
+        "model `{}`: wheel traction in a pipe inclined at γ (seed 001, section 3.3)\n\
+         m = {} kg (m_b = {} kg, m_t = {} kg), r = {} m, {} wheels per module on two legs\n\
+         μ = {}, C_rr = {}, a = {} m/s², driven: {}, τ_max = {} N·m per driven wheel\n\
+         wall press per leg: F_n = c k x = {} N, c = {} (k = {} N/m, x = {} m)\n\n",
+        vehicle.name,
+        r.mass_kg(),
+        r.base_mass_kg,
+        r.trailer_mass_kg,
+        r.wheel_radius_m,
+        r.wheels_per_module,
+        c.friction_coefficient,
+        c.rolling_resistance_coefficient,
+        c.acceleration_m_s2,
+        c.driven.name(),
+        table.max_wheel_torque_nm,
+        fmt(p.press_force_n()),
+        fmt(table.mechanism_constant),
+        p.spring_stiffness_n_per_m,
+        p.spring_compression_m,
+    );
+    let rows: Vec<Vec<String>> = match row {
+        Some(row) => vec![row_cells(row)],
+        None => table.rows.iter().map(row_cells).collect(),
+    };
+    text += &super::table::text_table(&HEADER, &rows);
+    text += &format!("\n{LEGEND}\n\n{}\n\n{}\n", steepest_sentence(table), vertical_pipe_sentences(vertical));
+    text
 }
 
 #[cfg(test)]

@@ -220,7 +220,7 @@ pub fn cases_section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportErro
         vehicle.base.yaw_inertia_kg_m2,
         vehicle.trailer.yaw_inertia_kg_m2,
         vehicle.wheels.mass_kg,
-        vehicle.wheels.spin_inertia_kg_m2,
+        vehicle.wheels.axle_inertia_kg_m2,
         vehicle.wheels.count_per_module
     );
     let header = [

@@ -27,6 +27,7 @@
 
 use std::f64::consts::PI;
 
+use crate::math::units::{NM_PER_KW_PER_RPM, RAD_S_PER_RPM};
 pub use crate::model::drive::{EndFixity, STEEL_DENSITY_KG_M3, STEEL_YOUNGS_MODULUS_PA, ScrewGeometry, VendorData};
 
 /// Permissible fraction of the critical (whirl) speed: 80 % (THK eq 7, HSK, MISUMI,
@@ -36,14 +37,8 @@ pub const PERMISSIBLE_SPEED_FACTOR: f64 = 0.8;
 /// Safety factor α on the Euler buckling load: 0.5 (THK eq 5, HSK) [-].
 pub const BUCKLING_SAFETY_FACTOR: f64 = 0.5;
 
-/// Exact factor of M [N·m] = K · P [kW] / n [rpm]: K = 60 000 / (2π) = 9549.297 [N·m·rpm/kW].
-pub const NM_PER_KW_PER_RPM: f64 = 60_000.0 / (2.0 * PI);
-
-/// The paper's rounded K of eq 26 (9550; 7.4·10⁻⁵ above [`NM_PER_KW_PER_RPM`]) [N·m·rpm/kW].
+/// The paper's rounded K of eq 26 (9550; 7.4·10⁻⁵ above [`NM_PER_KW_PER_RPM`](crate::math::units::NM_PER_KW_PER_RPM)) [N·m·rpm/kW].
 pub const PAPER_NM_PER_KW_PER_RPM: f64 = 9550.0;
-
-/// Radians per second in one rpm (2π / 60) [rad/s].
-pub const RAD_S_PER_RPM: f64 = 2.0 * PI / 60.0;
 
 /// The beam and column constants of each end fixity.
 impl EndFixity {
@@ -304,7 +299,7 @@ impl BallScrew {
 
     /// Eq 32, derived from eqs 25-28 (the printed eq 32 has P_m on both sides): the ratio
     /// P_m / n_m = M_m / K a motor needs for the axial force `axial_force_n` [N], with the exact
-    /// K = [`NM_PER_KW_PER_RPM`] [kW·min/rev]. `papers::seed000::table1::power_speed_ratio_kw_min_per_rev`
+    /// K = [`NM_PER_KW_PER_RPM`](crate::math::units::NM_PER_KW_PER_RPM) [kW·min/rev]. `papers::seed000::table1::power_speed_ratio_kw_min_per_rev`
     /// uses the paper's 191·10².
     pub fn power_speed_ratio_kw_min_per_rev(&self, axial_force_n: f64) -> f64 {
         self.motor_torque_nm(axial_force_n) / NM_PER_KW_PER_RPM
@@ -532,6 +527,21 @@ impl Check {
             Sense::AtLeast => (value >= limit, (value - limit) / limit),
         };
         Check { value, limit, unit, sense, pass, margin }
+    }
+}
+
+/// `1785.7143 rpm within the limit 3771.1517 rpm (margin 52.6 %): pass` — or `beyond`, `FAIL`.
+impl std::fmt::Display for Check {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (rel, verdict) = if self.pass { ("within", "pass") } else { ("beyond", "FAIL") };
+        write!(
+            f,
+            "{:.4} {unit} {rel} the limit {:.4} {unit} (margin {:.1} %): {verdict}",
+            self.value,
+            self.limit,
+            100.0 * self.margin,
+            unit = self.unit
+        )
     }
 }
 

@@ -2,24 +2,10 @@
 //! `input::catalogue`). The shipped catalogue's figures come from the project's research notes on
 //! vendor documents; a figure the sources do not give is absent (`None`), never estimated.
 
+use crate::math::units::rad_s_to_rpm;
 use std::collections::BTreeMap;
-use std::f64::consts::PI;
 use std::fmt;
 use std::path::PathBuf;
-
-/// 1 kg·cm (kilogram-force centimetre) in N·m: g_n × 0.01 m with the standard gravity
-/// g_n = 9.80665 m/s² (exact by definition).
-pub const NM_PER_KGCM: f64 = 0.0980665;
-
-/// Speed in rad/s from rpm: ω = 2π n / 60.
-pub fn rpm_to_rad_s(rpm: f64) -> f64 {
-    rpm * PI / 30.0
-}
-
-/// Speed in rpm from rad/s: n = 60 ω / (2π).
-pub fn rad_s_to_rpm(rad_s: f64) -> f64 {
-    rad_s * 30.0 / PI
-}
 
 /// What kind of motor it is; it decides which published figures make sense together.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]

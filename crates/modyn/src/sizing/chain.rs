@@ -14,11 +14,12 @@
 //! (Σ_{j ≥ i} m_j)(p_h / 2π)² plus J_s; for a gearbox, the largest M_ii(q) along the motion over i².
 
 use super::ball_screw::{self, BallScrew, BallScrewError, DutySegment, ScrewChecks, ScrewDuty};
-use super::catalogue::{Catalogue, rad_s_to_rpm};
+use super::catalogue::Catalogue;
 use super::duty::{DutyError, DutySummary, MotorCycle, MotorNode, MotorSample};
 use super::selection::{Limits, Requirements, Selection, SelectionError, select, select_for_cycle};
 use super::transmission::Transmission;
 use crate::dynamics::chain::{Workspace, crba, rnea};
+use crate::math::units::rad_s_to_rpm;
 use crate::model::drive::Drive;
 use crate::model::{Chain, ChainModel, ChainState};
 use crate::motion::inverse::InverseRun;
@@ -289,6 +290,32 @@ pub struct ChainSizing<'c> {
     pub at_point: Option<(ScrewAtState, Selection<'c>)>,
     /// Every drive along the task, if one was given.
     pub along_task: Vec<DriveDuty<'c>>,
+}
+
+impl ChainSizing<'_> {
+    /// What does not fit, one line each: a drive no catalogue motor fits, a screw check that
+    /// fails. Empty when everything fits (`modyn size` exits 0 then, else 3).
+    pub fn shortfalls(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        if let Some((point, selection)) = &self.at_point
+            && let Err(e) = selection.best()
+        {
+            out.push(format!("drive `{}` at the operating point: {e}", point.module));
+        }
+        for d in &self.along_task {
+            if let Err(e) = d.selection.best() {
+                out.push(format!("drive `{}` along the task: {e}", d.module));
+            }
+            for (name, check) in d.screw.iter().flat_map(ScrewChecks::all) {
+                if let Ok(c) = check
+                    && !c.pass
+                {
+                    out.push(format!("drive `{}`: screw {name}: {c}", d.module));
+                }
+            }
+        }
+        out
+    }
 }
 
 /// Sizes `chain`'s drives: at its operating point, and along `run` if given.

@@ -30,9 +30,9 @@
 //! A candidate motor's rotor adds J_M ω̇, with ω̇ = (ω_i+1 − ω_i) / h the slope of the speed
 //! interpolant on each segment ([`MotorCycle::summary_with_rotor`]).
 
-use super::catalogue::rad_s_to_rpm;
 use super::transmission::{Transmission, TransmissionError};
 use crate::math::quadrature::{Node, gauss2, integral, root_mean_square};
+use crate::math::units::rad_s_to_rpm;
 
 /// One sample of the load side.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]

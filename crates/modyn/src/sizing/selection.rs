@@ -38,8 +38,9 @@
 
 use std::fmt;
 
-use super::catalogue::{Catalogue, Motor, MotorKind, rad_s_to_rpm};
+use super::catalogue::{Catalogue, Motor, MotorKind};
 use super::duty::{DutyError, DutySummary, MotorCycle};
+use crate::math::units::rad_s_to_rpm;
 
 /// Default torque safety factor S: the top of AutoEngCalc's "add 20–50 % safety" and the bottom
 /// of gearbox.ink's k = 1.5–3 (research notes 1.2). Seed 000 went from its computed
@@ -551,7 +552,7 @@ mod tests {
     use super::*;
     use crate::input::SourceFile;
     use crate::input::catalogue::parse;
-    use crate::sizing::catalogue::rpm_to_rad_s;
+    use crate::math::units::rpm_to_rad_s;
 
     /// Two servos of equal mass: A rated 2 N·m at 1000 rpm, B rated 3 N·m at 1000 rpm.
     fn two() -> Catalogue {

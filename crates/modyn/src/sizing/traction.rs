@@ -1032,7 +1032,7 @@ pub fn traction_table(
 }
 
 mod inputs;
-pub use inputs::TractionInputs;
+pub use inputs::{MissingTable, TractionInputs, TractionOverrides};
 
 #[cfg(test)]
 mod tests {

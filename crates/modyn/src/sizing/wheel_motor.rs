@@ -42,6 +42,14 @@ pub enum WheelMotorError {
     Selection(#[from] SelectionError),
 }
 
+impl WheelMotorSizing<'_> {
+    /// What does not fit, one line each (no catalogue motor holds the torque); empty when it
+    /// fits (`modyn size` exits 0 then, else 3).
+    pub fn shortfalls(&self) -> Vec<String> {
+        self.selection.best().err().map(|e| format!("wheel motor: {e}")).into_iter().collect()
+    }
+}
+
 /// Sizes `vehicle`'s wheel motor for a vertical pipe.
 ///
 /// ```

@@ -108,6 +108,23 @@ pub enum SymbolicError {
     /// position): a derivation error, reported rather than printed.
     #[error("the reduced equations of `{0}` still depend on a dependent coordinate")]
     NotReduced(String),
+    /// The closed forms would be too long to derive and print (fix 1 of issue 15: a 12-module
+    /// chain once took 3.3 GB and aborted); refused before the products are expanded.
+    #[error(
+        "the closed forms of `{model}` would have about {estimated_terms:.1e} terms (estimated at module \
+         `{module}`), more than the limit of {limit} terms; `modyn eom MODEL --emit LANG` writes compact code \
+         for any chain (or raise the limit with --max-terms)"
+    )]
+    TooLarge {
+        /// The chain.
+        model: String,
+        /// The module at which the estimate passed the limit.
+        module: String,
+        /// The estimate (a bound on the terms before like terms are collected).
+        estimated_terms: f64,
+        /// The limit.
+        limit: usize,
+    },
     /// A model constant is not finite.
     #[error("module `{module}`: {what} is not finite")]
     NotFinite {
@@ -327,8 +344,34 @@ pub fn chain_symbols(chain: &Chain) -> Result<ChainSymbols, SymbolicError> {
     })
 }
 
-/// Derives T, V, M, C, g and the Lagrange equations of `chain` in closed form.
+/// The default limit on the terms of a chain's closed forms ([`derive_chain_within`]): about
+/// 30 MB of text. The shipped five- and six-module chains with axes along the frame axes stay
+/// under a tenth of it; `models/six-module.toml` (rotated frames, 160 MB printed) is over it.
+pub const DEFAULT_MAX_TERMS: usize = 200_000;
+
+/// Derives T, V, M, C, g and the Lagrange equations of `chain` in closed form, refusing past
+/// [`DEFAULT_MAX_TERMS`].
 pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
+    derive_chain_within(chain, DEFAULT_MAX_TERMS)
+}
+
+/// Terms of a sum of products Σ_k a_k b_k before like terms are collected: a bound on its size.
+fn dot_terms(a: &V3, b: &V3) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x.terms().len() as f64 * y.terms().len() as f64).sum()
+}
+
+/// [`derive_chain`] with a limit on the size of the closed forms: before each body's kinetic
+/// energy is expanded, the terms its products can have (Σ |v_c,k|² + Σ |ω_k| |(I ω)_k|, before
+/// collection) are added to T's; past `max_terms`, and again if the Christoffel symbols'
+/// estimate 3 n Σ |M_ij| passes it, the derivation stops with [`SymbolicError::TooLarge`]
+/// instead of exhausting memory.
+pub fn derive_chain_within(chain: &Chain, max_terms: usize) -> Result<ChainEquations, SymbolicError> {
+    let too_large = |module: &str, estimated_terms: f64| SymbolicError::TooLarge {
+        model: chain.name.clone(),
+        module: module.to_string(),
+        estimated_terms,
+        limit: max_terms,
+    };
     let n = chain.dof();
     let ChainSymbols { symbols, modules, gravity } = chain_symbols(chain)?;
     let mut omega = zero3(); // ω_{i−1} in frame i − 1
@@ -378,7 +421,12 @@ pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
         gamma = transpose_times(&rot, &gamma);
         // T_i = ½ (m v_c · v_c + ω · I ω),  V_i = −m (h_i + γ_i · c)
         let vc = add3(&v, &cross(&w, com));
-        let body_t = mass.mul(&dot(&vc, &vc)).add(&dot(&w, &times(inertia, &w)));
+        let iw = times(inertia, &w);
+        let estimate = kinetic.terms().len() as f64 + dot_terms(&vc, &vc) + dot_terms(&w, &iw);
+        if estimate > max_terms as f64 {
+            return Err(too_large(&chain.modules[i].name, estimate));
+        }
+        let body_t = mass.mul(&dot(&vc, &vc)).add(&dot(&w, &iw));
         kinetic = kinetic.add(&body_t.scale(half));
         potential = potential.sub(&mass.mul(&height.add(&dot(&gamma, com))));
         omega = w;
@@ -387,6 +435,10 @@ pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
 
     // M_ij = ∂²T/∂q̇_i∂q̇_j (upper triangle, mirrored)
     let mass = mass_matrix(&kinetic, n);
+    let christoffel_estimate = 3.0 * n as f64 * mass.iter().flatten().map(|e| e.terms().len() as f64).sum::<f64>();
+    if christoffel_estimate > max_terms as f64 {
+        return Err(too_large(&chain.modules[n - 1].name, christoffel_estimate));
+    }
     let coriolis = christoffel(&mass);
     let gravity: Vec<Expr> = (0..n).map(|i| potential.diff_q(i)).collect();
     let tau: Vec<Expr> = (0..n)
@@ -514,4 +566,52 @@ pub fn lagrange(kinetic: &Expr, n: usize) -> Vec<Expr> {
             p.time_derivative().unwrap_or_default().sub(&kinetic.diff_q(k))
         })
         .collect()
+}
+
+#[cfg(test)]
+mod size_tests {
+    use super::*;
+
+    /// Fix 1: a chain whose closed forms would be huge is refused at once, naming the module
+    /// and the way out, instead of exhausting memory (six-module once printed 160 MB; a
+    /// 200-module chain ran 164 s before it was killed).
+    #[test]
+    fn huge_closed_forms_are_refused_before_they_are_expanded() {
+        let six = crate::input::builtin::chain("six-module.toml").unwrap();
+        let err = derive_chain(&six).unwrap_err();
+        assert!(matches!(&err, SymbolicError::TooLarge { limit: DEFAULT_MAX_TERMS, .. }), "{err}");
+        assert!(err.to_string().contains("--emit") && err.to_string().contains("--max-terms"), "{err}");
+        let long = crate::samples::serial_chain(200);
+        match derive_chain(&long).unwrap_err() {
+            SymbolicError::TooLarge { module, estimated_terms, .. } => {
+                assert!(estimated_terms > DEFAULT_MAX_TERMS as f64);
+                let at: usize = module.trim_start_matches('q').parse().unwrap();
+                assert!(at < 20, "stopped at module {module}, long before the end");
+            }
+            other => panic!("{other}"),
+        }
+    }
+
+    /// The limit decides exactly: raising it to each refusal's estimate reaches the largest
+    /// estimate M, which derives while M − 1 refuses; and the estimate bounds T's size.
+    #[test]
+    fn the_limit_is_the_estimate() {
+        for name in ["trttr-demining.toml", "planar-2link.toml", "trttrr.toml"] {
+            let arm = crate::input::builtin::chain(name).unwrap();
+            let mut limit = 1usize;
+            let eq = loop {
+                match derive_chain_within(&arm, limit) {
+                    Ok(eq) => break eq,
+                    Err(SymbolicError::TooLarge { estimated_terms, .. }) => {
+                        assert!(estimated_terms > limit as f64);
+                        limit = estimated_terms.ceil() as usize;
+                    }
+                    Err(other) => panic!("{other}"),
+                }
+            };
+            assert!(matches!(derive_chain_within(&arm, limit - 1), Err(SymbolicError::TooLarge { .. })), "{name}");
+            assert!(eq.kinetic_energy.terms().len() <= limit, "{name}");
+            assert!(limit < DEFAULT_MAX_TERMS / 10, "{name}: {limit}");
+        }
+    }
 }

@@ -32,7 +32,8 @@ pub mod trace;
 pub mod vehicle;
 
 pub use derive::{
-    ChainEquations, ChainSymbols, Param, ParamKind, SymbolicError, Symbols, chain_symbols, derive_chain, lagrange,
+    ChainEquations, ChainSymbols, DEFAULT_MAX_TERMS, Param, ParamKind, SymbolicError, Symbols, chain_symbols,
+    derive_chain, derive_chain_within, lagrange,
 };
 pub use emit::{BadName, Entries, EomCode, Language, chain_code, emit};
 pub use expr::{Coefficient, Expr, Monomial, Poly, Var, VarKind};

@@ -141,7 +141,7 @@ pub fn derive_vehicle(vehicle: &Vehicle) -> Result<VehicleEquations, SymbolicErr
     // the wheels' ½ k_w (φ̇_b² + φ̇_t²)
     let k_w = match vehicle.wheel_energy {
         WheelEnergy::Inertia => t
-            .push("I_w", "I_w", ParamKind::Inertia, vehicle.wheels.spin_inertia_kg_m2)
+            .push("I_w", "I_w", ParamKind::Inertia, vehicle.wheels.axle_inertia_kg_m2)
             .scale(Rational::int(i64::from(vehicle.wheels.count_per_module))),
         WheelEnergy::Appendix => t.push("m_w", "m_w", ParamKind::Mass, vehicle.wheels.mass_kg).scale(Rational::int(2)),
     };

@@ -10,6 +10,7 @@
 //! | [`energy`] | T(q, q̇), V(q) | ½ Σ vᵀ I v, −Σ m g · c |
 //! | [`kinematics`] | link velocities | RNEA's forward pass |
 //! | [`tape`] | τ along many samples | RNEA traced once, run as a register tape |
+//! | [`equations`] | all of the above at one state | (what `modyn eom` prints) |
 //!
 //! Every algorithm has the shape `(model, workspace, inputs) -> &result in the workspace`: the
 //! [`ChainModel`](crate::model::ChainModel) is compiled once and shared, the [`Workspace`]
@@ -25,6 +26,7 @@
 pub mod coriolis;
 pub mod crba;
 pub mod energy;
+pub mod equations;
 pub mod forward;
 pub mod kinematics;
 pub mod rnea;
@@ -34,6 +36,7 @@ mod workspace;
 pub use coriolis::coriolis_matrix;
 pub use crba::crba;
 pub use energy::{kinetic_energy, potential_energy};
+pub use equations::{ChainEquations, equations_at};
 pub use forward::{NotPositiveDefinite, forward};
 pub use rnea::{bias, gravity, rnea};
 pub use workspace::Workspace;

@@ -293,7 +293,7 @@ pub fn implications(
         implied_efficiency,
         implied_base_speed,
         moment_from_printed_ratio_nm: PAPER_NM_PER_KW_PER_RPM * printed.power_speed_ratio_kw_min_per_rev,
-        moment_from_printed_ratio_exact_nm: crate::sizing::ball_screw::NM_PER_KW_PER_RPM
+        moment_from_printed_ratio_exact_nm: crate::math::units::NM_PER_KW_PER_RPM
             * printed.power_speed_ratio_kw_min_per_rev,
     })
 }

@@ -5,7 +5,42 @@ use super::{
     TractionConditions, TractionError, TractionRobot, TractionRow, TractionTable, WallPress, traction_row,
     traction_table,
 };
-use crate::model::Vehicle;
+use crate::model::{DrivenWheels, TractionSetup, Vehicle};
+
+/// Values that replace the `[traction]` table's (`modyn traction`'s flags); each `None` keeps
+/// the file's.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TractionOverrides {
+    /// μ.
+    pub friction_coefficient: Option<f64>,
+    /// C_rr.
+    pub rolling_resistance_coefficient: Option<f64>,
+    /// a [m/s²].
+    pub acceleration_m_s2: Option<f64>,
+    /// Which wheels drive.
+    pub driven: Option<DrivenWheels>,
+    /// τ_max per driven wheel [N·m].
+    pub max_wheel_torque_nm: Option<f64>,
+}
+
+/// A table the traction calculation needs and the vehicle lacks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum MissingTable {
+    /// No `[wall_press]`.
+    #[error(
+        "no `[wall_press]` table; add one with spring_stiffness_n_per_m, spring_compression_m, \
+         pivot_to_rod_joint_m, rod_joint_to_wheel_m, arm_angle_deg, rod_angle_deg and \
+         slider_friction_coefficient (docs/model-format.md, \"Wall press and traction\")"
+    )]
+    WallPress,
+    /// No `[traction]` and not all of μ, C_rr and τ_max overridden.
+    #[error(
+        "no `[traction]` table; add one with friction_coefficient, rolling_resistance_coefficient and \
+         max_wheel_torque_nm (optional: acceleration_m_s2, driven; docs/model-format.md, \"Wall press and \
+         traction\"), or give --friction, --rolling-resistance and --max-wheel-torque-nm"
+    )]
+    Traction,
+}
 
 /// The robot, the conditions, one leg's wall press and the motors' torque.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -37,6 +72,33 @@ impl TractionInputs {
             conditions: setup.conditions(),
             wall_press,
             max_wheel_torque_nm: setup.max_wheel_torque_nm,
+        })
+    }
+
+    /// The inputs of `vehicle` with `overrides` in place of its `[traction]` values (a = 0 and
+    /// all wheels driven where neither gives them); the vehicle must have a `[wall_press]`,
+    /// and μ, C_rr and τ_max must come from one or the other.
+    pub fn with_overrides(vehicle: &Vehicle, overrides: &TractionOverrides) -> Result<TractionInputs, MissingTable> {
+        let wall_press = vehicle.wall_press.ok_or(MissingTable::WallPress)?;
+        let (o, file) = (overrides, vehicle.traction);
+        let friction = o.friction_coefficient.or(file.map(|s| s.friction_coefficient));
+        let rolling = o.rolling_resistance_coefficient.or(file.map(|s| s.rolling_resistance_coefficient));
+        let torque = o.max_wheel_torque_nm.or(file.map(|s| s.max_wheel_torque_nm));
+        let (Some(friction), Some(rolling), Some(torque)) = (friction, rolling, torque) else {
+            return Err(MissingTable::Traction);
+        };
+        let setup = TractionSetup {
+            friction_coefficient: friction,
+            rolling_resistance_coefficient: rolling,
+            acceleration_m_s2: o.acceleration_m_s2.or(file.map(|s| s.acceleration_m_s2)).unwrap_or(0.0),
+            driven: o.driven.or(file.map(|s| s.driven)).unwrap_or(DrivenWheels::All),
+            max_wheel_torque_nm: torque,
+        };
+        Ok(TractionInputs {
+            robot: TractionRobot::from_vehicle(vehicle),
+            conditions: setup.conditions(),
+            wall_press,
+            max_wheel_torque_nm: torque,
         })
     }
 

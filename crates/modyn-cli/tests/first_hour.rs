@@ -1,0 +1,141 @@
+//! What a new user tripped over in their first hour (issue 15's list), one test each: exit
+//! codes, travel ranges, machine-readable errors, the symbolic size limit, the catalogue check.
+
+mod common;
+
+use common::{modyn, shipped, text, write};
+
+const DEMINING: &str = "models/trttr-demining.toml";
+const TASK: &str = "tasks/trttr-demining.toml";
+
+/// Fix 7: `size` exits 0 when everything fits and 3 when no motor fits (or a check fails),
+/// after printing the whole result; the error names each shortfall once.
+#[test]
+fn size_exits_3_when_the_design_does_not_fit() {
+    let o = modyn(&["size", DEMINING, "--task", TASK]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    let o = modyn(&["size", DEMINING, "--task", TASK, "--safety-factor", "50"]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(3), "{err}");
+    assert!(out.contains("drive `v1` (ball-screw) along the task"), "the result is printed: {out}");
+    assert!(err.contains("does not fit") && err.contains("drive `v1` along the task"), "{err}");
+    let o = modyn(&["size", DEMINING, "--task", TASK, "--safety-factor", "50", "--format", "json"]);
+    assert_eq!(o.status.code(), Some(3));
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(doc["shortfalls"].as_array().map(Vec::len), Some(2), "v1 and q1 along the task: {}", doc["shortfalls"]);
+    // a screw check that fails is a shortfall too: a screw 10 m long whirls at the task's speed
+    let dir = tempfile::tempdir().unwrap();
+    let long = write(
+        dir.path(),
+        "long.toml",
+        &shipped(DEMINING).replace("unsupported_length_m = 1.0 ", "unsupported_length_m = 10.0"),
+    );
+    let o = modyn(&["size", long.to_str().unwrap(), "--task", TASK]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(3), "{err}");
+    assert!(out.contains("FAIL") && err.contains("screw critical speed"), "{out}\n{err}");
+}
+
+/// Fix 7: a move beyond a module's travel — its `travel_m` / `travel_deg`, or a ball screw's
+/// length — is refused by every verb that reads a task, at the task's line.
+#[test]
+fn a_task_beyond_the_travel_is_refused_where_it_is_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let far = write(dir.path(), "far.toml", &shipped(TASK).replacen("to = 0.5  ", "to = 50.0 ", 1));
+    for verb in ["inverse", "size"] {
+        let o = modyn(&[verb, DEMINING, "--task", far.to_str().unwrap()]);
+        let err = text(&o).1;
+        assert_eq!(o.status.code(), Some(1), "{verb}: {err}");
+        assert!(
+            err.contains("far.toml:") && err.contains("motions[0].to") && err.contains("unsupported length 1 m"),
+            "{verb}: {err}"
+        );
+    }
+    // an explicit joint range: q1 limited to ±45° refuses the quarter turn
+    let limited = write(
+        dir.path(),
+        "limited.toml",
+        &shipped(DEMINING).replace("name = \"q1\"\n", "name = \"q1\"\ntravel_deg = [-45.0, 45.0]\n"),
+    );
+    let o = modyn(&["inverse", limited.to_str().unwrap(), "--task", TASK]);
+    let err = text(&o).1;
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("module `q1` moves over 0° .. 90°, outside its travel -45° .. 45°"), "{err}");
+    // the wrong unit for the kind, and an empty range, are refused in the model
+    for (bad, key) in [
+        ("name = \"q1\"\ntravel_m = [0.0, 1.0]\n", "modules[1].travel_m"),
+        ("name = \"q1\"\ntravel_deg = [45.0, -45.0]\n", "modules[1].travel_deg"),
+    ] {
+        let f = write(dir.path(), "bad.toml", &shipped(DEMINING).replace("name = \"q1\"\n", bad));
+        let o = modyn(&["check", f.to_str().unwrap()]);
+        let err = text(&o).1;
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(err.contains(&format!("key `{key}`")), "{err}");
+    }
+}
+
+/// Fix 9: with `--format json`, an error is one JSON object on standard error with the file,
+/// line, column, key path, value and what was expected.
+#[test]
+fn errors_are_json_under_format_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = write(
+        dir.path(),
+        "bad.toml",
+        &shipped("models/articulated-inspection.toml").replace("mass_kg = 4.5 ", "mass_kg = -4.5 "),
+    );
+    for args in [
+        &["check", bad.to_str().unwrap(), "--format", "json"][..],
+        &["eom", bad.to_str().unwrap(), "--format", "json"],
+        &["simulate", bad.to_str().unwrap(), "--scenario", "scenarios/case2.toml", "--format", "json"],
+    ] {
+        let o = modyn(args);
+        assert_eq!(o.status.code(), Some(1), "{args:?}");
+        let err: serde_json::Value = serde_json::from_slice(&o.stderr)
+            .unwrap_or_else(|e| panic!("{args:?}: {e}: {}", String::from_utf8_lossy(&o.stderr)));
+        assert_eq!(err["exit_code"], 1);
+        assert!(err["file"].as_str().unwrap().ends_with("bad.toml"), "{err}");
+        assert!(err["line"].as_u64().unwrap() > 1 && err["column"].as_u64().unwrap() >= 1, "{err}");
+        assert_eq!(err["key"], "base.mass_kg");
+        assert_eq!(err["value"], "-4.5");
+        assert!(err["expected"].as_str().unwrap().contains("positive"), "{err}");
+    }
+    // an error that is not about a file's content still is JSON, with the message and the code
+    let o = modyn(&["size", DEMINING, "--task", TASK, "--safety-factor", "50", "--format", "json"]);
+    let err: serde_json::Value = serde_json::from_slice(&o.stderr).unwrap();
+    assert_eq!(err["exit_code"], 3);
+    assert!(err["error"].as_str().unwrap().contains("does not fit"));
+}
+
+/// Fix 1: closed forms too long to print are refused at once with the way out; the limit is a
+/// flag.
+#[test]
+fn huge_closed_forms_are_refused_with_the_way_out() {
+    let o = modyn(&["eom", "models/six-module.toml", "--symbolic"]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(out.is_empty());
+    assert!(err.contains("terms") && err.contains("--emit") && err.contains("--max-terms"), "{err}");
+    let o = modyn(&["eom", "models/trttr.toml", "--symbolic", "--max-terms", "100"]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o).1);
+    let o = modyn(&["eom", "models/trttr.toml", "--symbolic", "--max-terms", "100000"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+}
+
+/// Fix 6: the catalogue's doubts are for `check --catalogue` and for the motors a result
+/// shows, not for every run.
+#[test]
+fn catalogue_doubts_go_to_check_and_to_the_motors_shown() {
+    let o = modyn(&["check", "--catalogue", "catalogues/motors.toml"]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert!(out.contains("motor catalogue") && out.contains("2 with figures that disagree"), "{out}");
+    assert_eq!(err.matches("warning:").count(), 2, "{err}");
+    let o = modyn(&["size", DEMINING]);
+    let (out, err) = text(&o);
+    assert_eq!(err, "", "no warnings on a plain run");
+    for line in out.lines().filter(|l| l.contains("note: motor")) {
+        let motor = line.split('`').nth(1).unwrap();
+        assert!(out.lines().any(|l| !l.contains("note:") && l.contains(motor)), "{motor} is shown");
+    }
+}

@@ -1,0 +1,123 @@
+//! `modyn eom`'s output: the equations of motion at one state as text tables or JSON, for a
+//! chain ([`ChainEquations`]) and for the vehicle ([`VehicleEom`]).
+
+use nalgebra::{DMatrix, DVector};
+use serde_json::{Value, json};
+
+use super::table::{json_matrix, text_matrix};
+use crate::dynamics::chain::ChainEquations;
+use crate::dynamics::vehicle::{COORDINATES, REDUCED_COORDINATES, VehicleEom};
+use crate::model::{Chain, Vehicle};
+
+/// A chain's terms as JSON.
+pub fn chain_json(c: &Chain, e: &ChainEquations) -> Value {
+    let units: Vec<&str> = c.modules.iter().map(|m| m.kind.unit()).collect();
+    json!({
+        "model": c.name,
+        "coordinates": c.coordinate_names(),
+        "coordinate_units": units,
+        "q": e.state.q, "q_dot": e.state.qd, "q_ddot": e.state.qdd,
+        "mass_matrix": json_matrix(&e.mass_matrix),
+        "coriolis_matrix": json_matrix(&e.coriolis_matrix),
+        "gravity": e.gravity.as_slice(),
+        "bias": e.bias.as_slice(),
+        "tau": e.tau.as_slice(),
+        "kinetic_energy_j": e.kinetic_energy_j,
+        "potential_energy_j": e.potential_energy_j,
+        "units": {
+            "tau": "N for translations, N·m for rotations",
+            "mass_matrix": "kg, kg·m or kg·m² by entry (SI)",
+        },
+    })
+}
+
+/// A chain's terms as text tables.
+pub fn chain_text(c: &Chain, e: &ChainEquations) -> String {
+    let names = c.coordinate_names();
+    let n = c.dof();
+    let col = |v: &DVector<f64>| DMatrix::from_column_slice(n, 1, v.as_slice());
+    let (q, qd, qdd) = (&e.state.q, &e.state.qd, &e.state.qdd);
+    format!(
+        "model `{}`: M(q) q̈ + C(q, q̇) q̇ + g(q) = τ\nq = {q:?}\nq̇ = {qd:?}\nq̈ = {qdd:?}\n\n\
+         M [SI]\n{}\nC (Christoffel) [SI]\n{}\ng, C q̇ + g, τ [N | N·m]\n{}\nT = {:.6e} J, V = {:.6e} J\n",
+        c.name,
+        text_matrix(&e.mass_matrix, &names, &names),
+        text_matrix(&e.coriolis_matrix, &names, &names),
+        text_matrix(
+            &DMatrix::from_columns(&[col(&e.gravity).column(0), col(&e.bias).column(0), col(&e.tau).column(0)]),
+            &names,
+            &["g", "b", "tau"]
+        ),
+        e.kinetic_energy_j,
+        e.potential_energy_j,
+    )
+}
+
+/// The vehicle's matrices, each as a `DMatrix` with its symbol: M, C, J, J̇, M̄, C̄.
+fn vehicle_matrices(e: &VehicleEom) -> [(&'static str, DMatrix<f64>); 6] {
+    let dm = |m: &dyn Fn(usize, usize) -> f64, r: usize, c: usize| DMatrix::from_fn(r, c, m);
+    [
+        ("M", dm(&|i, j| e.mass_matrix[(i, j)], 6, 6)),
+        ("C", dm(&|i, j| e.coriolis_matrix[(i, j)], 6, 6)),
+        ("J", dm(&|i, j| e.constraint_jacobian[(i, j)], 6, 2)),
+        ("J̇", dm(&|i, j| e.constraint_jacobian_rate[(i, j)], 6, 2)),
+        ("M̄", dm(&|i, j| e.reduced_mass_matrix[(i, j)], 2, 2)),
+        ("C̄", dm(&|i, j| e.reduced_coriolis_matrix[(i, j)], 2, 2)),
+    ]
+}
+
+/// The first of the vehicle's terms that is not finite, by its symbol.
+pub fn vehicle_non_finite(e: &VehicleEom) -> Option<&'static str> {
+    if e.qd.iter().any(|x| !x.is_finite()) {
+        return Some("q̇");
+    }
+    vehicle_matrices(e).into_iter().find(|(_, m)| m.iter().any(|x| !x.is_finite())).map(|(name, _)| name)
+}
+
+/// The vehicle's terms as JSON.
+pub fn vehicle_json(v: &Vehicle, e: &VehicleEom) -> Value {
+    let [(_, mass), (_, coriolis), (_, jac), (_, jac_rate), (_, mbar), (_, cbar)] = vehicle_matrices(e);
+    json!({
+        "model": v.name,
+        "wheel_energy": v.wheel_energy,
+        "coordinates": COORDINATES,
+        "reduced_coordinates": REDUCED_COORDINATES,
+        "q": e.q.as_slice(),
+        "q_dot": e.qd.as_slice(),
+        "eta_dot": e.eta_dot.as_slice(),
+        "mass_matrix": json_matrix(&mass),
+        "coriolis_matrix": json_matrix(&coriolis),
+        "constraint_jacobian": json_matrix(&jac),
+        "constraint_jacobian_rate": json_matrix(&jac_rate),
+        "reduced_mass_matrix": json_matrix(&mbar),
+        "reduced_coriolis_matrix": json_matrix(&cbar),
+        "units": {
+            "q": "m, m, rad, rad, rad, rad",
+            "mass_matrix": "kg, kg·m, kg·m² by entry (SI)",
+            "reduced_mass_matrix": "kg·m²",
+            "reduced_coriolis_matrix": "kg·m²/s",
+        },
+    })
+}
+
+/// The vehicle's terms as text tables.
+pub fn vehicle_text(v: &Vehicle, e: &VehicleEom) -> String {
+    let [(_, mass), (_, coriolis), (_, jac), _, (_, mbar), (_, cbar)] = vehicle_matrices(e);
+    let red = &REDUCED_COORDINATES;
+    format!(
+        "model `{}` (wheel energy: {})\nq  = [{}] = {:?}\nq̇  = J η̇ = {:?}\n\n\
+         Reduced equations (eq 27), η = [phi_b, theta]:  M̄ η̈ + C̄ η̇ = Jᵀ Γ\n\n\
+         M̄ = JᵀMJ [kg·m²]\n{}\nC̄ = JᵀMJ̇ + JᵀCJ [kg·m²/s]\n{}\nJ (q̇ = J η̇, eq 23)\n{}\n\
+         M = ∂²T/∂q̇² [SI]\n{}\nC (Christoffel) [SI]\n{}",
+        v.name,
+        v.wheel_energy.key(),
+        COORDINATES.join(", "),
+        e.q.as_slice(),
+        e.qd.as_slice(),
+        text_matrix(&mbar, red, red),
+        text_matrix(&cbar, red, red),
+        text_matrix(&jac, &COORDINATES, red),
+        text_matrix(&mass, &COORDINATES, &COORDINATES),
+        text_matrix(&coriolis, &COORDINATES, &COORDINATES),
+    )
+}
