@@ -47,10 +47,18 @@ fn a_task_beyond_the_travel_is_refused_where_it_is_written() {
         let err = text(&o).1;
         assert_eq!(o.status.code(), Some(1), "{verb}: {err}");
         assert!(
-            err.contains("far.toml:") && err.contains("motions[0].to") && err.contains("unsupported length 1 m"),
+            err.contains("far.toml:16:6: key `motions[0].to` = 50.0")
+                && err.contains("module `v1` moves over 0 m .. 50 m, outside its travel 0 m .. 0.9 m"),
             "{verb}: {err}"
         );
     }
+    // without a stroke, the ball screw's length bounds the move
+    let no_stroke = shipped(DEMINING).lines().filter(|l| !l.starts_with("travel_m")).collect::<Vec<_>>().join("\n");
+    let free = write(dir.path(), "free.toml", &no_stroke);
+    let o = modyn(&["inverse", free.to_str().unwrap(), "--task", far.to_str().unwrap()]);
+    let err = text(&o).1;
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("module `v1` moves 50 m on a ball screw of unsupported length 1 m"), "{err}");
     // an explicit joint range: q1 limited to ±45° refuses the quarter turn
     let limited = write(
         dir.path(),
