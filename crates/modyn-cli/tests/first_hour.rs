@@ -147,3 +147,71 @@ fn catalogue_doubts_go_to_check_and_to_the_motors_shown() {
         assert!(out.lines().any(|l| !l.contains("note:") && l.contains(motor)), "{motor} is shown");
     }
 }
+
+/// Fix 3: a value whose derived quantities would overflow (or vanish) is refused on loading,
+/// with its key, by every verb — never a contradictory result downstream.
+#[test]
+fn values_beyond_double_precision_are_refused_with_their_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let vehicle = shipped("models/articulated-inspection.toml");
+    for (from, to, key) in [
+        ("mass_kg = 4.5 ", "mass_kg = 1e308 ", "base.mass_kg"),
+        ("mass_kg = 4.5 ", "mass_kg = 1e-200 ", "base.mass_kg"),
+        ("radius_m = 0.05", "radius_m = 1e150", "wheels.radius_m"),
+    ] {
+        let f = write(dir.path(), "huge.toml", &vehicle.replacen(from, to, 1));
+        for args in [&["check", f.to_str().unwrap()][..], &["traction", f.to_str().unwrap(), "--incline-deg", "45"]] {
+            let o = modyn(args);
+            let (out, err) = text(&o);
+            assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+            assert!(out.is_empty(), "{args:?}: nothing printed as a result");
+            assert!(err.contains(&format!("key `{key}`")) && err.contains("magnitude"), "{args:?}: {err}");
+        }
+    }
+    let chain = write(dir.path(), "chain.toml", &shipped(DEMINING).replacen("mass_kg = 41.0", "mass_kg = 1e300", 1));
+    let err = text(&modyn(&["size", chain.to_str().unwrap()])).1;
+    assert!(err.contains("key `modules[0].mass_kg`"), "{err}");
+}
+
+/// Fix 8: one style for a bad flag or key — the flag (or key) with the value, then what to
+/// change — whether clap or modyn refuses it, and hints where the solver gives up.
+#[test]
+fn messages_name_the_flag_or_key_the_value_and_what_to_change() {
+    for (args, want) in [
+        (&["size", DEMINING, "--safety-factor", "0.5"][..], "--safety-factor 0.5: expected a finite factor >= 1"),
+        (&["traction", "models/articulated-inspection.toml", "--incline-deg", "-10"], "--incline-deg -10: expected 0"),
+        (
+            &[
+                "simulate",
+                "models/articulated-inspection.toml",
+                "--scenario",
+                "scenarios/case2.toml",
+                "--sample-dt-s",
+                "-1",
+            ],
+            "--sample-dt-s -1: expected a positive number of seconds",
+        ),
+    ] {
+        let o = modyn(args);
+        let err = text(&o).1;
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+        assert!(err.contains(want) && !err.contains("module `v1`"), "{args:?}: {err}");
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let op = write(
+        dir.path(),
+        "op.toml",
+        &shipped(DEMINING).replace("[operating_point]", "[operating_point]\nv9_ddot = 1.0"),
+    );
+    let err = text(&modyn(&["check", op.to_str().unwrap()])).1;
+    assert!(err.contains("key `operating_point.v9_ddot`: `v9_ddot` is not a state variable"), "{err}");
+    assert!(!err.contains("= v9_ddot"), "the name is not shown as the value: {err}");
+    let g = write(
+        dir.path(),
+        "g.toml",
+        &shipped(DEMINING).replace("gravity_m_s2 = [0.0, 0.0, -9.81]", "gravity_m_s2 = -9.81"),
+    );
+    let err = text(&modyn(&["check", g.to_str().unwrap()])).1;
+    assert!(err.contains("key `gravity_m_s2` = -9.81") && err.contains("expected an array"), "{err}");
+    assert!(!err.contains("sequence"), "{err}");
+}

@@ -219,7 +219,7 @@ fn size_refuses_what_it_cannot_size() {
     // a safety factor below 1 is refused, naming it
     let out = modyn(&["size", "models/trttr-demining.toml", "--safety-factor", "0.5"]);
     assert_eq!(out.status.code(), Some(1), "{}", String::from_utf8_lossy(&out.stderr));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("safety_factor"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--safety-factor 0.5"));
 }
 
 #[test]

@@ -59,7 +59,8 @@ fn every_toml_example_in_the_format_reference_is_accepted() {
         let module = if part.contains("ball-screw") {
             chain_text.to_string()
         } else {
-            chain_text.replace("kind = \"translation\"", "kind = \"rotation\"")
+            // a rotation's travel is in degrees
+            chain_text.replace("kind = \"translation\"", "kind = \"rotation\"").replace("travel_m =", "travel_deg =")
         };
         let c = chain("drive", &format!("{module}\n[modules.drive]{part}"));
         assert!(c.modules[0].drive.is_some(), "{part}");

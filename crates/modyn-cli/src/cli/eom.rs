@@ -11,7 +11,8 @@ use super::{TextOrJson, UserError};
 use modyn::dynamics::chain::{Workspace, equations_at};
 use modyn::dynamics::vehicle::{STATE_NAMES, eom, state_from};
 use modyn::model::{Chain, ChainModel, Model, Vehicle};
-use modyn::report::eom::{chain_json, chain_text, vehicle_json, vehicle_non_finite, vehicle_text};
+use modyn::report::eom::{chain_json, chain_text, vehicle_json, vehicle_text};
+use modyn::report::table::json_text;
 use modyn::symbolic;
 
 /// The flags of `modyn eom`.
@@ -130,7 +131,7 @@ fn chain(c: &Chain, a: &Args) -> anyhow::Result<String> {
         return Err(overflowed(a, term));
     }
     Ok(match a.format {
-        TextOrJson::Json => serde_json::to_string_pretty(&chain_json(c, &eq))? + "\n",
+        TextOrJson::Json => json_text(&chain_json(c, &eq)),
         TextOrJson::Text => chain_text(c, &eq),
     })
 }
@@ -139,11 +140,11 @@ fn chain(c: &Chain, a: &Args) -> anyhow::Result<String> {
 fn vehicle(v: &Vehicle, a: &Args) -> anyhow::Result<String> {
     let (q, eta_dot) = state_from(&at(a, &STATE_NAMES)?);
     let e = eom(v, &q, &eta_dot).with_context(|| format!("at the state --at {:?}", a.at))?;
-    if let Some(term) = vehicle_non_finite(&e) {
+    if let Some(term) = e.first_non_finite() {
         return Err(overflowed(a, term));
     }
     Ok(match a.format {
-        TextOrJson::Json => serde_json::to_string_pretty(&vehicle_json(v, &e))? + "\n",
+        TextOrJson::Json => json_text(&vehicle_json(v, &e)),
         TextOrJson::Text => vehicle_text(v, &e),
     })
 }

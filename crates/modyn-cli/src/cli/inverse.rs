@@ -61,7 +61,7 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
     let Some(dir) = a.out.as_deref() else {
         let text = match format {
             Format::Csv => run_csv(&run),
-            Format::Json => serde_json::to_string_pretty(&run_json(&chain, &task, &run))? + "\n",
+            Format::Json => modyn::report::table::json_text(&run_json(&chain, &task, &run)),
             Format::Text => summary_text(&chain, &task, &run),
         };
         return super::emit(&text);
@@ -69,7 +69,7 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
     let stem = &task.name; // a plain file name, checked when the task was read
     let staged = modyn::io::OutputDir::begin(dir)?;
     modyn::io::write_atomic(&staged.path().join(format!("{stem}.csv")), run_csv(&run).as_bytes())?;
-    let json = serde_json::to_string_pretty(&run_json(&chain, &task, &run))? + "\n";
+    let json = modyn::report::table::json_text(&run_json(&chain, &task, &run));
     modyn::io::write_atomic(&staged.path().join(format!("{stem}.json")), json.as_bytes())?;
     write_plots(&plot_paths(staged.path(), stem), &task, &run)?;
     let mut report = summary_text(&chain, &task, &run);

@@ -38,7 +38,7 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
     let run = simulate(&v, &scenario, sample_dt_s)?;
     let text = match format {
         CsvOrJson::Csv => run_csv(&run),
-        CsvOrJson::Json => serde_json::to_string_pretty(&run_json(&v, &scenario, &run))? + "\n",
+        CsvOrJson::Json => modyn::report::table::json_text(&run_json(&v, &scenario, &run)),
     };
     let a = run.energy_audit;
     let summary = format!(
@@ -100,7 +100,7 @@ fn chain(
     let run = modyn::sim::chain::simulate(&modyn::model::ChainModel::compile(c), &scenario, sample_dt_s)?;
     let text = match format {
         CsvOrJson::Csv => run_csv(c, &run),
-        CsvOrJson::Json => serde_json::to_string_pretty(&run_json(c, &run))? + "\n",
+        CsvOrJson::Json => modyn::report::table::json_text(&run_json(c, &run)),
     };
     let summary = format!(
         "{}: {} s simulated, {} RHS evaluations, {} steps ({} rejected), {:.3} ms; energy audit {:.2e} (relative)",

@@ -46,6 +46,9 @@ pub fn run(o: &Args) -> anyhow::Result<()> {
         safety_factor: o.safety_factor.unwrap_or(defaults.safety_factor),
         max_inertia_ratio: o.max_inertia_ratio.unwrap_or(defaults.max_inertia_ratio),
     };
+    if let Err(modyn::sizing::selection::SelectionError::Limit { name, value, expected }) = limits.validate() {
+        return Err(UserError(format!("--{} {value}: expected {expected}", name.replace('_', "-"))).into());
+    }
     let at = |e: &dyn std::fmt::Display| UserError(format!("{}: {e}", o.model.display()));
     let (text, shortfalls) = match model {
         Model::Chain(chain) => {
@@ -59,7 +62,7 @@ pub fn run(o: &Args) -> anyhow::Result<()> {
             let sizing = size_chain(&chain, run.as_ref(), &cat, &limits).map_err(|e| UserError(e.to_string()))?;
             let text = match o.format {
                 TextOrJson::Text => chain_text(&chain, &sizing),
-                TextOrJson::Json => serde_json::to_string_pretty(&chain_json(&chain, &sizing))? + "\n",
+                TextOrJson::Json => modyn::report::table::json_text(&chain_json(&chain, &sizing)),
             };
             (text, sizing.shortfalls())
         }
@@ -70,7 +73,7 @@ pub fn run(o: &Args) -> anyhow::Result<()> {
             let sizing = size_wheel_motor(&v, &cat, &limits).map_err(|e| at(&e))?;
             let text = match o.format {
                 TextOrJson::Text => wheel_motor_text(&sizing),
-                TextOrJson::Json => serde_json::to_string_pretty(&wheel_motor_json(&sizing))? + "\n",
+                TextOrJson::Json => modyn::report::table::json_text(&wheel_motor_json(&sizing)),
             };
             (text, sizing.shortfalls())
         }

@@ -81,14 +81,12 @@ const FLAG_OF_FIELD: [(&str, &str); 6] = [
 /// A refusal of the traction calculation as a user error: a flag's value (the file's were
 /// checked on loading) or, otherwise, the model's.
 fn refused(model_path: &Path, e: TractionError) -> UserError {
-    let flag = match e {
-        TractionError::OutOfRange { field, .. } => FLAG_OF_FIELD.iter().find(|(f, _)| *f == field).map(|(_, f)| *f),
-        TractionError::WheelCount { .. } => None,
-    };
-    match flag {
-        Some(flag) => UserError(format!("{flag}: {e}")),
-        None => UserError(format!("{}: {e}", model_path.display())),
+    if let TractionError::OutOfRange { field, value, expected } = e
+        && let Some((_, flag)) = FLAG_OF_FIELD.iter().find(|(f, _)| *f == field)
+    {
+        return UserError(format!("{flag} {value}: expected {expected}"));
     }
+    UserError(format!("{}: {e}", model_path.display()))
 }
 
 /// The flags of `modyn traction`.
@@ -128,7 +126,7 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
     let table = inputs.table(flags.step_deg).map_err(refused)?;
     let row = flags.incline_deg.map(|d| inputs.row(d)).transpose().map_err(refused)?;
     super::emit(&match flags.format {
-        TextOrJson::Json => serde_json::to_string_pretty(&verb_json(&vehicle, &table, row.as_ref()))? + "\n",
+        TextOrJson::Json => modyn::report::table::json_text(&verb_json(&vehicle, &table, row.as_ref())),
         TextOrJson::Text => verb_text(&vehicle, &table, row.as_ref()),
     })
 }

@@ -198,6 +198,26 @@ pub struct VehicleEom {
     pub reduced_coriolis_matrix: Matrix2<f64>,
 }
 
+impl VehicleEom {
+    /// The first term that is not finite (rates so large that a product of them leaves double
+    /// precision), by its symbol.
+    pub fn first_non_finite(&self) -> Option<&'static str> {
+        let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
+        [
+            ("q̇", self.qd.as_slice()),
+            ("M", self.mass_matrix.as_slice()),
+            ("C", self.coriolis_matrix.as_slice()),
+            ("J", self.constraint_jacobian.as_slice()),
+            ("J̇", self.constraint_jacobian_rate.as_slice()),
+            ("M̄", self.reduced_mass_matrix.as_slice()),
+            ("C̄", self.reduced_coriolis_matrix.as_slice()),
+        ]
+        .into_iter()
+        .find(|(_, x)| !finite(x))
+        .map(|(name, _)| name)
+    }
+}
+
 /// The equations of motion at pose `q` (φ_t is irrelevant) and independent rates η̇.
 pub fn eom(v: &Vehicle, q: &SVector<f64, 6>, eta_dot: &Vector2<f64>) -> Result<VehicleEom, Singular> {
     let jac = constraint_jacobian(v, q)?;

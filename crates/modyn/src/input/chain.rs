@@ -7,7 +7,7 @@ use toml::Spanned;
 use super::drive::{DriveFile, drive};
 use super::model::Warning;
 use super::source::{InputError, SourceFile};
-use super::values::{Expect, checked, file_stem};
+use super::values::{Expect, checked, file_stem, number};
 use crate::model::chain::inertia_problem;
 use crate::model::{Body, Chain, ChainModule, ChainState, JointKind};
 
@@ -58,14 +58,7 @@ pub(crate) fn vec3(
     }
     let mut out = Vector3::zeros();
     for (i, item) in items.iter().enumerate() {
-        if !item.get_ref().is_finite() {
-            return Err(source.value_error(
-                item.span(),
-                &format!("{key}[{i}]"),
-                format!("expected a finite number ({what})"),
-            ));
-        }
-        out[i] = *item.get_ref();
+        out[i] = number(source, &format!("{key}[{i}]"), &format!("number ({what})"), item)?;
     }
     Ok(out)
 }
@@ -105,10 +98,15 @@ fn travel(source: &SourceFile, i: usize, m: &ChainModuleFile) -> Result<Option<[
     let key = format!("modules[{i}].{}", if m.kind == JointKind::Translation { "travel_m" } else { "travel_deg" });
     let expected = "expected [lowest, highest], two finite numbers with lowest < highest";
     let items = v.get_ref();
-    if items.len() != 2 || items.iter().any(|x| !x.get_ref().is_finite()) || items[0].get_ref() >= items[1].get_ref() {
+    if items.len() != 2 {
         return Err(source.value_error(v.span(), &key, expected));
     }
-    Ok(Some([items[0].get_ref() * scale, items[1].get_ref() * scale]))
+    let lo = number(source, &format!("{key}[0]"), "number", &items[0])?;
+    let hi = number(source, &format!("{key}[1]"), "number", &items[1])?;
+    if lo >= hi {
+        return Err(source.value_error(v.span(), &key, expected));
+    }
+    Ok(Some([lo * scale, hi * scale]))
 }
 
 /// Validates a chain file.
@@ -192,9 +190,7 @@ pub(crate) fn parse(source: &SourceFile) -> Result<(Chain, Vec<Warning>), InputE
         modules.push(ChainModule {
             name: name.clone(),
             kind: m.kind,
-            // a length that overflows (components near f64::MAX) leaves the direction computable
-            // with the largest component factored out first
-            axis: if norm.is_finite() { axis / norm } else { (axis / axis.amax()).normalize() },
+            axis: axis / norm, // finite: every component is at most MAX_MAGNITUDE
             placement_m,
             placement_rotation,
             body: Body { mass_kg, com_m, inertia_kg_m2: inertia },
@@ -222,9 +218,9 @@ pub(crate) fn parse(source: &SourceFile) -> Result<(Chain, Vec<Warning>), InputE
         for (name, value) in point {
             let key = format!("operating_point.{}", name.get_ref());
             let Some(k) = names.iter().position(|n| n == name.get_ref()) else {
-                return Err(source.value_error(
-                    name.span(),
-                    &key,
+                return Err(source.error_at(
+                    name.span().start,
+                    Some(&key),
                     format!(
                         "`{}` is not a state variable of this chain; expected one of {}",
                         name.get_ref(),
@@ -232,14 +228,7 @@ pub(crate) fn parse(source: &SourceFile) -> Result<(Chain, Vec<Warning>), InputE
                     ),
                 ));
             };
-            let v = *value.get_ref();
-            if !v.is_finite() {
-                return Err(source.value_error(
-                    value.span(),
-                    &key,
-                    "expected a finite number (SI: m, rad, per s, per s²)",
-                ));
-            }
+            let v = number(source, &key, "number (SI: m, rad, per s, per s²)", value)?;
             Chain::assign(&mut state, k, v);
         }
         chain.operating_point = Some(state);

@@ -98,15 +98,16 @@ mod tests {
         assert_eq!((err.key.as_deref(), err.value.as_deref()), (Some("modules[0].mass_kg"), Some("-1.0")));
     }
 
-    /// An axis whose length overflows f64 (found by tests/fuzz_loaders.rs) still has a
-    /// direction: it is normalised, not divided by an infinite length into zero.
+    /// An axis whose length would overflow f64 (found by tests/fuzz_loaders.rs, where it once
+    /// normalised to zero) is refused with its component's key; a large one still normalises.
     #[test]
-    fn a_huge_axis_is_still_normalised() {
-        for (axis, unit) in [("[-1e308, 0.0, 0.0]", [-1.0, 0.0, 0.0]), ("[0.0, 1.2e308, 1.6e308]", [0.0, 0.6, 0.8])] {
-            let text = PENDULUM.replacen("axis = [0.0, 0.0, 1.0]", &format!("axis = {axis}"), 1);
-            let Ok((Model::Chain(c), _)) = parse_text(&text) else { panic!("{axis} loads") };
-            assert!((c.modules[0].axis - Vector3::from(unit)).norm() < 1e-15, "{axis}: {}", c.modules[0].axis);
-        }
+    fn a_huge_axis_is_refused_and_a_large_one_normalised() {
+        let text = PENDULUM.replacen("axis = [0.0, 0.0, 1.0]", "axis = [-1e308, 0.0, 0.0]", 1);
+        let err = parse_text(&text).unwrap_err();
+        assert_eq!((err.key.as_deref(), err.value.as_deref()), (Some("modules[0].axis[0]"), Some("-1e308")));
+        let text = PENDULUM.replacen("axis = [0.0, 0.0, 1.0]", "axis = [0.0, 1.2e99, 1.6e99]", 1);
+        let Ok((Model::Chain(c), _)) = parse_text(&text) else { panic!("a large axis loads") };
+        assert!((c.modules[0].axis - Vector3::new(0.0, 0.6, 0.8)).norm() < 1e-15, "{}", c.modules[0].axis);
     }
 
     #[test]

@@ -52,7 +52,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::source::{InputError, LoadError, SourceFile};
-use super::values::{Expect, checked};
+use super::values::{Expect, checked, number};
 use crate::model::{Chain, Vehicle};
 use crate::sim::chain::{ChainScenario, MAX_MODULES};
 use crate::sim::inputs::Program;
@@ -146,13 +146,7 @@ pub fn load(path: &Path, vehicle: &Vehicle) -> Result<Scenario, LoadError> {
 /// Validates a scenario from its text.
 pub fn parse(source: &SourceFile, vehicle: &Vehicle) -> Result<Scenario, InputError> {
     let file: VehicleScenarioFile = source.parse()?;
-    let finite = |key: &str, v: &Spanned<f64>| -> Result<f64, InputError> {
-        if v.get_ref().is_finite() {
-            Ok(*v.get_ref())
-        } else {
-            Err(source.value_error(v.span(), key, "expected a finite number"))
-        }
-    };
+    let finite = |key: &str, v: &Spanned<f64>| number(source, key, "number", v);
     let optional = |key: &str, v: &Option<Spanned<f64>>| v.as_ref().map_or(Ok(0.0), |v| finite(key, v));
     let i = &file.initial;
     let theta_rad = finite("initial.theta_deg", &i.theta_deg)?.to_radians();
@@ -294,13 +288,7 @@ pub fn parse_chain(source: &SourceFile, chain: &Chain) -> Result<ChainScenario, 
         }
         Ok(out)
     }
-    let finite = |key: &str, v: &Spanned<f64>| {
-        if v.get_ref().is_finite() {
-            Ok(*v.get_ref())
-        } else {
-            Err(source.value_error(v.span(), key, "expected a finite number"))
-        }
-    };
+    let finite = |key: &str, v: &Spanned<f64>| number(source, key, "number", v);
     let position = per_module(source, &names, "initial.position", &file.initial.position, 0.0, finite)?;
     let velocity = per_module(source, &names, "initial.velocity", &file.initial.velocity, 0.0, finite)?;
     let force = per_module(

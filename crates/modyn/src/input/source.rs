@@ -96,6 +96,7 @@ fn plain_types(message: &str) -> String {
         ("expected u64", "expected a non-negative integer"),
         ("expected u32", "expected a non-negative integer"),
         ("expected usize", "expected a non-negative integer"),
+        ("expected a sequence", "expected an array `[…]`"),
     ] {
         if let Some(rest) = out.strip_suffix(rust) {
             out = format!("{rest}{plain}");

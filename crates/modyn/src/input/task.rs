@@ -26,7 +26,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::source::{InputError, LoadError, SourceFile};
-use super::values::{Expect, checked};
+use super::values::{Expect, checked, number};
 use crate::model::Chain;
 use crate::motion::laws::{Law, Motion, Task};
 
@@ -71,13 +71,7 @@ pub fn parse(source: &SourceFile, chain: &Chain) -> Result<Task, InputError> {
     let names = chain.coordinate_names();
     let module_list = || format!("model `{}` has {}", chain.name, names.join(", "));
     let duration_s = checked(source, "duration_s", "duration [s]", &file.duration_s, Expect::Positive)?;
-    let finite = |key: &str, what: &str, v: &Spanned<f64>| -> Result<f64, InputError> {
-        if v.get_ref().is_finite() {
-            Ok(*v.get_ref())
-        } else {
-            Err(source.value_error(v.span(), key, format!("expected a finite {what}")))
-        }
-    };
+    let finite = |key: &str, what: &str, v: &Spanned<f64>| number(source, key, what, v);
     let n = chain.dof();
     let mut motions: Vec<Motion> = Vec::new();
     let mut motion_of: Vec<Option<usize>> = vec![None; n];

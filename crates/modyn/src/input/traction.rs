@@ -40,12 +40,8 @@ fn bounded(
     ok: impl Fn(f64) -> bool,
     expected: &str,
 ) -> Result<f64, InputError> {
-    let v = *value.get_ref();
-    if v.is_finite() && ok(v) {
-        Ok(v)
-    } else {
-        Err(source.value_error(value.span(), key, format!("expected {expected}")))
-    }
+    let v = super::values::number(source, key, "number", value)?;
+    if ok(v) { Ok(v) } else { Err(source.value_error(value.span(), key, format!("expected {expected}"))) }
 }
 
 /// An angle strictly between 0° and 90°, in radians.

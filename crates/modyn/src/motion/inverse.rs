@@ -42,7 +42,7 @@ use crate::math::roots::illinois;
 use crate::model::{Chain, ChainModel, JointKind};
 
 use super::laws::{Task, TaskProfile};
-use crate::sim::sampling::{SamplingError, sample_capacity};
+use crate::sim::sampling::{SampleGrid, SamplingError, sample_capacity};
 
 /// Quadrature pieces are at most `duration_s / MIN_PIECES` long.
 pub const MIN_PIECES: usize = 200;
@@ -345,9 +345,10 @@ impl Totals {
 fn sample_times(duration: f64, dt: f64) -> Result<Vec<f64>, InverseError> {
     let mut times = Vec::with_capacity(sample_capacity(duration, dt)?);
     let below = duration * (1.0 - 1e-12);
+    let grid = SampleGrid::new(dt);
     let mut k = 0usize;
     loop {
-        let t = k as f64 * dt;
+        let t = grid.time(k);
         if t >= below {
             break;
         }
@@ -645,7 +646,7 @@ mod tests {
     #[test]
     fn samples_run_from_zero_to_the_duration() {
         assert_eq!(sample_times(1.0, 0.25).unwrap(), vec![0.0, 0.25, 0.5, 0.75, 1.0]);
-        assert_eq!(sample_times(1.0, 0.3).unwrap(), vec![0.0, 0.3, 0.6, 0.8999999999999999, 1.0]);
+        assert_eq!(sample_times(1.0, 0.3).unwrap(), vec![0.0, 0.3, 0.6, 0.9, 1.0]); // 3 × 0.3 is the decimal 0.9
         let t = sample_times(3.2, 0.01).unwrap();
         assert_eq!((t.len(), t[t.len() - 1]), (321, 3.2));
         assert!(t.windows(2).all(|w| w[1] - w[0] > 0.009));

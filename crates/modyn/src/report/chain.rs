@@ -32,7 +32,7 @@ fn row(run: &ChainRun, k: usize) -> Vec<f64> {
 pub fn run_csv(chain: &Chain, run: &ChainRun) -> String {
     let mut out = columns(chain).join(",") + "\n";
     for k in 0..run.t_s.len() {
-        out += &row(run, k).iter().map(f64::to_string).collect::<Vec<_>>().join(",");
+        out += &row(run, k).iter().map(|&x| crate::math::units::shortest(x)).collect::<Vec<_>>().join(",");
         out.push('\n');
     }
     out

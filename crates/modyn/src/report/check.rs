@@ -2,6 +2,7 @@
 
 use std::path::Path;
 
+use crate::math::units::shortest;
 use crate::model::Model;
 use crate::sim::integrator::Tolerances;
 use crate::sizing::catalogue::Catalogue;
@@ -33,7 +34,7 @@ pub fn model_text(path: &Path, model: &Model, scenario: Option<ScenarioSummary>)
                 if c.dof() == 1 { "" } else { "s" },
                 c.kinds(),
                 c.coordinate_names().join(", "),
-                c.total_mass_kg(),
+                shortest(c.total_mass_kg()),
                 c.gravity_m_s2.as_slice(),
             );
             let drives: Vec<String> =
@@ -53,9 +54,9 @@ pub fn model_text(path: &Path, model: &Model, scenario: Option<ScenarioSummary>)
                  wheel energy \"{}\"\n",
                 path.display(),
                 v.name,
-                v.l1(),
-                v.l2(),
-                v.wheels.radius_m,
+                shortest(v.l1()),
+                shortest(v.l2()),
+                shortest(v.wheels.radius_m),
                 v.wheels.count_per_module,
                 v.wheel_energy.key(),
             );
@@ -76,7 +77,7 @@ pub fn model_text(path: &Path, model: &Model, scenario: Option<ScenarioSummary>)
             s.path.display(),
             s.kind,
             s.name,
-            s.t_end_s,
+            shortest(s.t_end_s),
             s.tolerances.rtol,
             s.tolerances.atol
         );

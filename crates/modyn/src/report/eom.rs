@@ -1,10 +1,11 @@
 //! `modyn eom`'s output: the equations of motion at one state as text tables or JSON, for a
-//! chain ([`ChainEquations`]) and for the vehicle ([`VehicleEom`]).
+//! chain ([`ChainEquations`]) and for the vehicle ([`VehicleEom`]). Every matrix and vector is
+//! printed [`chop`]ped: rounding residue of an exact zero prints as 0.
 
 use nalgebra::{DMatrix, DVector};
 use serde_json::{Value, json};
 
-use super::table::{json_matrix, text_matrix};
+use super::table::{chop, chop_vec, json_matrix, text_matrix};
 use crate::dynamics::chain::ChainEquations;
 use crate::dynamics::vehicle::{COORDINATES, REDUCED_COORDINATES, VehicleEom};
 use crate::model::{Chain, Vehicle};
@@ -17,11 +18,11 @@ pub fn chain_json(c: &Chain, e: &ChainEquations) -> Value {
         "coordinates": c.coordinate_names(),
         "coordinate_units": units,
         "q": e.state.q, "q_dot": e.state.qd, "q_ddot": e.state.qdd,
-        "mass_matrix": json_matrix(&e.mass_matrix),
-        "coriolis_matrix": json_matrix(&e.coriolis_matrix),
-        "gravity": e.gravity.as_slice(),
-        "bias": e.bias.as_slice(),
-        "tau": e.tau.as_slice(),
+        "mass_matrix": json_matrix(&chop(&e.mass_matrix)),
+        "coriolis_matrix": json_matrix(&chop(&e.coriolis_matrix)),
+        "gravity": chop_vec(e.gravity.as_slice()),
+        "bias": chop_vec(e.bias.as_slice()),
+        "tau": chop_vec(e.tau.as_slice()),
         "kinetic_energy_j": e.kinetic_energy_j,
         "potential_energy_j": e.potential_energy_j,
         "units": {
@@ -35,14 +36,14 @@ pub fn chain_json(c: &Chain, e: &ChainEquations) -> Value {
 pub fn chain_text(c: &Chain, e: &ChainEquations) -> String {
     let names = c.coordinate_names();
     let n = c.dof();
-    let col = |v: &DVector<f64>| DMatrix::from_column_slice(n, 1, v.as_slice());
+    let col = |v: &DVector<f64>| DMatrix::from_column_slice(n, 1, &chop_vec(v.as_slice()));
     let (q, qd, qdd) = (&e.state.q, &e.state.qd, &e.state.qdd);
     format!(
         "model `{}`: M(q) q̈ + C(q, q̇) q̇ + g(q) = τ\nq = {q:?}\nq̇ = {qd:?}\nq̈ = {qdd:?}\n\n\
          M [SI]\n{}\nC (Christoffel) [SI]\n{}\ng, C q̇ + g, τ [N | N·m]\n{}\nT = {:.6e} J, V = {:.6e} J\n",
         c.name,
-        text_matrix(&e.mass_matrix, &names, &names),
-        text_matrix(&e.coriolis_matrix, &names, &names),
+        text_matrix(&chop(&e.mass_matrix), &names, &names),
+        text_matrix(&chop(&e.coriolis_matrix), &names, &names),
         text_matrix(
             &DMatrix::from_columns(&[col(&e.gravity).column(0), col(&e.bias).column(0), col(&e.tau).column(0)]),
             &names,
@@ -55,7 +56,7 @@ pub fn chain_text(c: &Chain, e: &ChainEquations) -> String {
 
 /// The vehicle's matrices, each as a `DMatrix` with its symbol: M, C, J, J̇, M̄, C̄.
 fn vehicle_matrices(e: &VehicleEom) -> [(&'static str, DMatrix<f64>); 6] {
-    let dm = |m: &dyn Fn(usize, usize) -> f64, r: usize, c: usize| DMatrix::from_fn(r, c, m);
+    let dm = |m: &dyn Fn(usize, usize) -> f64, r: usize, c: usize| chop(&DMatrix::from_fn(r, c, m));
     [
         ("M", dm(&|i, j| e.mass_matrix[(i, j)], 6, 6)),
         ("C", dm(&|i, j| e.coriolis_matrix[(i, j)], 6, 6)),
@@ -64,14 +65,6 @@ fn vehicle_matrices(e: &VehicleEom) -> [(&'static str, DMatrix<f64>); 6] {
         ("M̄", dm(&|i, j| e.reduced_mass_matrix[(i, j)], 2, 2)),
         ("C̄", dm(&|i, j| e.reduced_coriolis_matrix[(i, j)], 2, 2)),
     ]
-}
-
-/// The first of the vehicle's terms that is not finite, by its symbol.
-pub fn vehicle_non_finite(e: &VehicleEom) -> Option<&'static str> {
-    if e.qd.iter().any(|x| !x.is_finite()) {
-        return Some("q̇");
-    }
-    vehicle_matrices(e).into_iter().find(|(_, m)| m.iter().any(|x| !x.is_finite())).map(|(name, _)| name)
 }
 
 /// The vehicle's terms as JSON.

@@ -1,5 +1,6 @@
 //! Tables, summaries and plots of inverse dynamics along a task (`modyn inverse`).
 
+use crate::math::units::shortest;
 use std::path::{Path, PathBuf};
 
 use super::plot::{Figure, Panel, PlotError, Series, write_svg_and_png};
@@ -51,11 +52,11 @@ pub fn run_csv(run: &InverseRun) -> String {
     let mut out = columns(run).join(",");
     out.push('\n');
     for (k, t) in run.t_s.iter().enumerate() {
-        out += &t.to_string();
+        out += &shortest(*t);
         for m in &run.modules {
             for s in module_series(m) {
                 out.push(',');
-                out += &s[k].to_string();
+                out += &shortest(s[k]);
             }
         }
         out.push('\n');

@@ -2,6 +2,8 @@
 
 use nalgebra::DMatrix;
 
+use crate::math::units::shortest;
+
 /// A matrix as nested JSON arrays (row-major).
 pub fn json_matrix(m: &DMatrix<f64>) -> serde_json::Value {
     serde_json::Value::Array(m.row_iter().map(|r| r.iter().copied().collect::<Vec<f64>>().into()).collect())
@@ -27,6 +29,42 @@ pub fn text_matrix(m: &DMatrix<f64>, rows: &[&str], cols: &[&str]) -> String {
     out
 }
 
+/// Entries of a matrix smaller than this times its largest entry are rounding residue of a
+/// value that is zero (6.9e-18 beside entries of order 0.1, where the exact value cancels):
+/// 2⁻⁴⁴ ≈ 5.7e-14, 256 ε, well above the residue of the few dozen operations behind an entry
+/// and far below any physical term of a well-scaled model.
+pub const RESIDUE: f64 = 5.684_341_886_080_802e-14;
+
+/// `m` with its rounding residue ([`RESIDUE`] relative to its largest entry) and every −0 set to 0.
+pub fn chop(m: &DMatrix<f64>) -> DMatrix<f64> {
+    let floor = RESIDUE * m.amax();
+    if !floor.is_finite() {
+        return m.clone(); // an overflow is the caller's to report, not to hide
+    }
+    m.map(|x| if x.abs() <= floor { 0.0 } else { x })
+}
+
+/// [`chop`] for a vector.
+pub fn chop_vec(v: &[f64]) -> Vec<f64> {
+    chop(&DMatrix::from_column_slice(v.len(), 1, v)).as_slice().to_vec()
+}
+
+/// `value` as pretty JSON with a final newline, every −0 written as 0 (the one JSON writer of
+/// the verbs).
+pub fn json_text(value: &serde_json::Value) -> String {
+    fn clean(v: &mut serde_json::Value) {
+        match v {
+            serde_json::Value::Number(n) if n.as_f64() == Some(0.0) && n.is_f64() => *v = serde_json::json!(0.0),
+            serde_json::Value::Array(items) => items.iter_mut().for_each(clean),
+            serde_json::Value::Object(map) => map.values_mut().for_each(clean),
+            _ => {}
+        }
+    }
+    let mut v = value.clone();
+    clean(&mut v);
+    serde_json::to_string_pretty(&v).expect("a Value serializes") + "\n"
+}
+
 /// A number for a table: 0 as "0", 4 decimals from 1e-3 to 1e5, else 4 significant digits in
 /// scientific notation.
 pub fn fmt(x: f64) -> String {
@@ -49,7 +87,7 @@ pub fn csv_optional<const N: usize>(columns: &[&str; N], rows: impl Iterator<Ite
     let mut out = columns.join(",");
     out.push('\n');
     for row in rows {
-        let line: Vec<String> = row.iter().map(|x| x.map(|x| x.to_string()).unwrap_or_default()).collect();
+        let line: Vec<String> = row.iter().map(|x| x.map(shortest).unwrap_or_default()).collect();
         out += &line.join(",");
         out.push('\n');
     }
@@ -89,9 +127,18 @@ mod tests {
     use super::*;
 
     #[test]
+    fn residue_and_negative_zeros_go() {
+        let m = DMatrix::from_row_slice(2, 2, &[0.1, 6.9e-18, -0.0, -2.5e-3]);
+        assert_eq!(chop(&m).as_slice(), &[0.1, 0.0, 0.0, -2.5e-3]);
+        assert!(chop(&m)[(1, 0)].is_sign_positive());
+        let text = json_text(&serde_json::json!({"a": [-0.0, 1.5], "b": {"c": -0.0}}));
+        assert!(!text.contains("-0") && text.contains("1.5"), "{text}");
+    }
+
+    #[test]
     fn csv_round_trips_numbers() {
         let text = csv(&["a", "b"], [[0.1, -2.5e-17]].into_iter());
-        assert_eq!(text, "a,b\n0.1,-0.000000000000000025\n");
+        assert_eq!(text, "a,b\n0.1,-2.5e-17\n");
         let back: f64 = text.lines().nth(1).unwrap().split(',').nth(1).unwrap().parse().unwrap();
         assert_eq!(back, -2.5e-17);
     }

@@ -13,7 +13,7 @@ use super::inputs::Program;
 use super::integrator::{
     DenseOutput, Ending, IntegrationError, Integrator, Method, NoEvent, OdeSystem, Solver, Stats, Tolerances,
 };
-use super::sampling::{SamplingError, sample_capacity};
+use super::sampling::{SampleGrid, SamplingError, sample_capacity};
 use crate::dynamics::chain::{Workspace, forward, kinetic_energy, potential_energy};
 use crate::model::ChainModel;
 
@@ -210,11 +210,12 @@ fn run<const S: usize>(
     breaks.dedup();
     let mut solver = Solver { method: scenario.method, tolerances: scenario.tolerances };
     let (mut t0, mut y, mut next) = (0.0, y0, 1usize);
+    let grid = SampleGrid::new(dt);
     let started = Instant::now();
     for &t1 in &breaks {
         let result = solver.integrate(&mut ode, t0, y, t1, &NoEvent, |step: &dyn DenseOutput<S>| {
-            while next as f64 * dt <= step.t1() {
-                let t = next as f64 * dt;
+            while grid.time(next) <= step.t1() {
+                let t = grid.time(next);
                 record(&mut out, t, &step.eval(t));
                 next += 1;
             }

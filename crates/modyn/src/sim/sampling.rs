@@ -46,9 +46,71 @@ pub fn sample_capacity(duration_s: f64, dt_s: f64) -> Result<usize, SamplingErro
     Ok(samples as usize + 1)
 }
 
+/// The sample times 0, dt, 2 dt, … as the decimals a person means (fix 4 of issue 15): with
+/// dt = m / 10^d its shortest decimal (0.05 = 5 / 10²), sample k is the double nearest to the
+/// decimal k·m / 10^d, one correctly rounded division of two exact integers — so 3 × 0.05 is
+/// 0.15, not k·dt = 0.15000000000000002. A dt with more digits than a double holds exactly
+/// falls back to k·dt.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SampleGrid {
+    dt_s: f64,
+    /// (m, 10^d), both exact in f64, if dt = m / 10^d exactly as decimals.
+    decimal: Option<(f64, f64)>,
+}
+
+impl SampleGrid {
+    /// The grid of spacing `dt_s` (> 0, finite).
+    pub fn new(dt_s: f64) -> SampleGrid {
+        // "5e-2" → mantissa digits after the point and the exponent give d
+        let sci = format!("{dt_s:e}");
+        let (mantissa, exponent) = sci.split_once('e').expect("`{:e}` writes an exponent");
+        let fraction_digits = mantissa.split_once('.').map_or(0, |(_, f)| f.len()) as i32;
+        let d = fraction_digits - exponent.parse::<i32>().expect("an integer exponent");
+        let decimal = (0..=22).contains(&d).then(|| {
+            let scale = 10f64.powi(d);
+            ((dt_s * scale).round(), scale)
+        });
+        let decimal = decimal.filter(|&(m, scale)| m < 2f64.powi(53) && m / scale == dt_s);
+        SampleGrid { dt_s, decimal }
+    }
+
+    /// The spacing [s].
+    pub fn dt_s(&self) -> f64 {
+        self.dt_s
+    }
+
+    /// Sample k's time [s].
+    pub fn time(&self, k: usize) -> f64 {
+        match self.decimal {
+            Some((m, scale)) if (k as f64) * m < 2f64.powi(53) => (k as f64 * m) / scale,
+            _ => k as f64 * self.dt_s,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sample_times_are_the_decimals_asked_for() {
+        let grid = SampleGrid::new(0.05);
+        assert_eq!(grid.time(3), 0.15);
+        assert_ne!(3.0 * 0.05, 0.15, "k·dt is not");
+        for (dt, k, want) in [(0.01, 7, 0.07), (0.1, 3, 0.3), (0.0125, 9, 0.1125), (2.5, 3, 7.5), (1e-3, 1001, 1.001)] {
+            assert_eq!(SampleGrid::new(dt).time(k), want, "{k} × {dt}");
+        }
+        // every time is the shortest decimal k·m / 10^d
+        let grid = SampleGrid::new(0.01);
+        for k in 0..100_000 {
+            let t = grid.time(k);
+            assert_eq!(t, format!("{}.{:02}", k / 100, k % 100).parse::<f64>().unwrap(), "{k}");
+        }
+        // a spacing with no short decimal keeps k·dt
+        let third = 1.0 / 3.0;
+        assert_eq!(SampleGrid::new(third).time(3), 3.0 * third);
+        assert_eq!(SampleGrid::new(1e-300).time(2), 2e-300);
+    }
 
     #[test]
     fn the_bound_counts_both_ends_and_refuses_what_would_not_fit() {

@@ -13,7 +13,7 @@ use std::time::Instant;
 use nalgebra::{SVector, Vector2};
 
 use super::integrator::{DenseOutput, Ending, Event, IntegrationError, Integrator, OdeSystem, Solver, Stats};
-use super::sampling::{SamplingError, sample_capacity};
+use super::sampling::{SampleGrid, SamplingError, sample_capacity};
 use super::scenario::Scenario;
 use crate::dynamics::vehicle::BodySpeeds;
 use crate::model::{SINGULARITY_MARGIN, Vehicle};
@@ -227,14 +227,15 @@ pub fn simulate(vehicle: &Vehicle, scenario: &Scenario, sample_dt_s: Option<f64>
     let mut integrator = Solver { method: scenario.method, tolerances: scenario.tolerances };
     let mut stats = Stats::default();
     let mut next_sample = 1usize;
+    let grid = SampleGrid::new(dt);
     let mut t0 = 0.0;
     let started = Instant::now();
     let mut wall = 0.0;
     for &t1 in &breaks {
         let (ending, piece_stats) =
             integrator.integrate(&mut ode, t0, y, t1, &event, |step: &dyn DenseOutput<STATE_LEN>| {
-                while next_sample as f64 * dt <= step.t1() {
-                    let t = next_sample as f64 * dt;
+                while grid.time(next_sample) <= step.t1() {
+                    let t = grid.time(next_sample);
                     samples.push(Sample::new(vehicle, t, &step.eval(t)));
                     next_sample += 1;
                 }

@@ -126,7 +126,9 @@ impl Default for Limits {
 }
 
 impl Limits {
-    fn validate(&self) -> Result<(), SelectionError> {
+    /// Refuses a safety factor below 1 or a non-positive inertia ratio (every selection checks
+    /// this; a caller may check first to name its own flag).
+    pub fn validate(&self) -> Result<(), SelectionError> {
         if !(self.safety_factor.is_finite() && self.safety_factor >= 1.0) {
             return Err(SelectionError::Limit {
                 name: "safety_factor",

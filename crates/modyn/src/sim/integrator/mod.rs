@@ -108,7 +108,11 @@ pub enum IntegrationError {
         t_s: f64,
     },
     /// The step size fell below what floating point can resolve at this time.
-    #[error("step size underflow at t = {t_s} s (h = {h_s:.3e} s): the problem is stiff or singular here")]
+    #[error(
+        "step size underflow at t = {t_s} s (h = {h_s:.3e} s): the motion changes faster than a step can \
+         follow — the problem is stiff or singular here; look for an input (force, torque, damping) far too \
+         large for the model's masses and inertias, or a configuration where the mass matrix is singular"
+    )]
     StepSizeUnderflow {
         /// Time [s].
         t_s: f64,
@@ -116,7 +120,10 @@ pub enum IntegrationError {
         h_s: f64,
     },
     /// More steps than allowed.
-    #[error("gave up after {steps} steps at t = {t_s} s")]
+    #[error(
+        "gave up after {steps} steps at t = {t_s} s: the motion needs more steps than allowed; shorten \
+         t_end_s, loosen rtol / atol, or look for an input that makes the motion oscillate very fast"
+    )]
     TooManySteps {
         /// Time reached [s].
         t_s: f64,
