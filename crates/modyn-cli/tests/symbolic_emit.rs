@@ -241,7 +241,7 @@ fn generated_matlab_has_the_three_functions_and_one_based_indices() {
     {
         assert!(text.contains(f), "{f}\n{text}");
     }
-    assert!(text.contains("cos_q1 = cos(q(2));") && !text.contains("q[") && !text.contains("q(0)"), "{text}");
+    assert!(text.contains("cos_q2 = cos(q(2));") && !text.contains("q[") && !text.contains("q(0)"), "{text}");
 }
 
 #[test]
@@ -313,4 +313,28 @@ fn generated_code_grows_like_the_recursions_not_like_the_closed_forms() {
     let six = chains().into_iter().find(|c| c.name == "six-module").unwrap();
     let text = emit(&chain_code(&six, false).unwrap(), Language::Rust).unwrap();
     assert!(text.len() < 100_000, "six-module: {} bytes", text.len());
+}
+
+/// Fix 11: generated names follow the model's coordinate names (in planar-2link `cos_q1` once
+/// held the cosine of the coordinate named q2), and 1 − (1 − cos q) folds to cos q.
+#[test]
+fn generated_names_follow_the_coordinates_and_identities_fold() {
+    let root = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
+    let Model::Chain(c) = load(&root.join("models/planar-2link.toml")).unwrap().0 else { panic!() };
+    let text = emit(&chain_code(&c, false).unwrap(), Language::Python).unwrap();
+    let mass = text.split("def mass_matrix").nth(1).unwrap().split("def coriolis_matrix").next().unwrap();
+    assert!(mass.contains("cos_q2 = math.cos(q[1])") && !mass.contains("cos_q1"), "M depends on q2 only: {mass}");
+    for name in ["planar-2link", "trttr", "r6", "trttr-demining", "six-module"] {
+        let Model::Chain(c) = load(&root.join(format!("models/{name}.toml"))).unwrap().0 else { panic!() };
+        for numeric in [false, true] {
+            let text = emit(&chain_code(&c, numeric).unwrap(), Language::C).unwrap();
+            assert!(!text.contains("1.0 - (1.0 -"), "{name}: {text}");
+            for m in &c.modules {
+                if m.kind == modyn::model::JointKind::Rotation && text.contains(&format!("cos_{} ", m.name)) {
+                    let k = c.modules.iter().position(|o| o.name == m.name).unwrap();
+                    assert!(text.contains(&format!("cos_{} = cos(q[{k}])", m.name)), "{name}: {}", m.name);
+                }
+            }
+        }
+    }
 }

@@ -11,7 +11,7 @@
 //!
 //! One walk over the program writes every language; a [`Language`] only says how a variable, a
 //! sine, a local, a function header and a returned matrix are spelled. The sines and cosines a
-//! function needs are computed once at its top (`sin_q1 = sin(q[1])`); every node used more than
+//! function needs are computed once at its top (`sin_q2 = sin(q[1])` for a coordinate named `q2`); every node used more than
 //! once (and any long one) becomes a local `tK`, the rest is written inline.
 //!
 //! Coordinates are indexed in the order the model lists them (the order `modyn eom --format json`
@@ -213,8 +213,9 @@ impl Emitter<'_> {
         match v.kind {
             VarKind::Param => self.param(i),
             VarKind::Coordinate => self.q(i),
-            VarKind::Sin => format!("sin_q{i}"),
-            VarKind::Cos => format!("cos_q{i}"),
+            // named after the coordinate, as the model names it (fix 11 of issue 15)
+            VarKind::Sin => format!("sin_{}", self.symbols.coordinates[i]),
+            VarKind::Cos => format!("cos_{}", self.symbols.coordinates[i]),
             VarKind::Rate => self.qd(i),
             // accelerations do not occur in M, C, g
             VarKind::Acceleration => format!("qdd[{i}]"),
@@ -527,8 +528,8 @@ pub fn emit(code: &EomCode, lang: Language) -> Result<String, BadName> {
         let ok = p.name.starts_with(|c: char| c.is_ascii_alphabetic())
             && p.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
             && !RESERVED.contains(&p.name.as_str())
-            && !p.name.starts_with("sin_q")
-            && !p.name.starts_with("cos_q")
+            && !p.name.starts_with("sin_")
+            && !p.name.starts_with("cos_")
             && !is_local_name(&p.name);
         if !ok {
             return Err(BadName(p.name.clone()));

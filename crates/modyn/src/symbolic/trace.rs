@@ -4,7 +4,9 @@
 //! algorithm unrolled for one model, with
 //! - constants folded (with `--numeric-params` every model number is a constant, so a joint
 //!   axis along z turns most of a rotation's nine entries into 0 and 1 and they vanish),
-//! - exact identities applied (x + 0, x · 1, x · 0, −(−x), x − (−y)), and
+//! - exact identities applied (x + 0, x · 1, x · 0, −(−x), x − (−y), and the cancellations
+//!   x − (x − y) = y, (x + y) − x = y, x + (y − x) = y, which a rotation's 1 − (1 − cos q)
+//!   needs), and
 //! - common subexpressions shared: nodes are hash-consed, so an expression computed twice is one
 //!   node.
 //!
@@ -151,9 +153,11 @@ impl Program {
                 (Some(x), Some(y)) => self.constant(x + y),
                 (Some(0.0), _) => b,
                 (_, Some(0.0)) => a,
-                _ => match (negated(self, a), negated(self, b)) {
-                    (_, Some(nb)) => self.push(Node::Sub(a, nb)),
-                    (Some(na), _) => self.push(Node::Sub(b, na)),
+                _ => match (negated(self, a), negated(self, b), self.node(a), self.node(b)) {
+                    (_, Some(nb), _, _) => self.push(Node::Sub(a, nb)),
+                    (Some(na), _, _, _) => self.push(Node::Sub(b, na)),
+                    (_, _, _, Node::Sub(y, x)) if x == a => y, // a + (y − a)
+                    (_, _, Node::Sub(y, x), _) if x == b => y, // (y − b) + b
                     _ => self.intern(Node::Add(a.min(b), a.max(b))),
                 },
             },
@@ -162,9 +166,12 @@ impl Program {
                 (_, Some(0.0)) => a,
                 (Some(0.0), _) => self.push(Node::Neg(b)),
                 _ if a == b => self.constant(0.0),
-                _ => match negated(self, b) {
-                    Some(nb) => self.push(Node::Add(a, nb)),
-                    None => self.intern(Node::Sub(a, b)),
+                _ => match (negated(self, b), self.node(a), self.node(b)) {
+                    (Some(nb), _, _) => self.push(Node::Add(a, nb)),
+                    (_, _, Node::Sub(x, y)) if x == a => y, // a − (a − y)
+                    (_, Node::Add(x, y), _) if x == b => y, // (b + y) − b
+                    (_, Node::Add(x, y), _) if y == b => x, // (x + b) − b
+                    _ => self.intern(Node::Sub(a, b)),
                 },
             },
             Node::Mul(a, b) => match (self.value(a), self.value(b)) {
@@ -323,6 +330,22 @@ mod tests {
         let nodes: std::collections::HashSet<Node> = (0..p.len()).map(|k| p.node(Sym(k as u32))).collect();
         assert_eq!(nodes.len(), p.len());
         assert_eq!(p.len(), 14);
+    }
+
+    /// 1 − (1 − cos q) is cos q (fix 11), and the other cancellations of a sum by its part.
+    #[test]
+    fn a_sum_less_its_part_is_the_other_part() {
+        let ((folded, c, x, y, sums), _) = record(|| {
+            let (x, y) = (Sym::input(Var::q(0)), Sym::input(Var::param(0)));
+            let one = Sym::constant(1.0);
+            let (_, c) = x.sin_and_cos();
+            let folded = one - (one - c);
+            let sums = [(x + y) - x, (y + x) - x, x + (y - x), (y - x) + x];
+            (folded, c, x, y, sums)
+        });
+        assert_eq!(folded, c);
+        assert_eq!(sums, [y, y, y, y]);
+        assert_ne!(x, y);
     }
 
     #[test]
