@@ -27,7 +27,7 @@ fn free_motion_conserves_energy_on_every_shipped_chain() {
             s.velocity[i] = 0.3 * (-1f64).powi(i as i32);
         }
         let run = simulate(&ChainModel::compile(&c), &s, Some(0.05)).unwrap();
-        assert!(run.energy_drift < 1e-9, "{name}: drift {}", run.energy_drift);
+        assert!(run.energy_audit.max_relative_residual < 1e-9, "{name}: {:?}", run.energy_audit);
         assert!(run.input_work_j.iter().all(|&w| w == 0.0));
     }
 }
@@ -40,7 +40,7 @@ fn damping_and_forces_balance_the_energy_too() {
     s.force[2] = Program::Step { at_s: 1.0, before: 0.0, after: 0.2 };
     s.damping = vec![0.05; c.dof()];
     let run = simulate(&ChainModel::compile(&c), &s, None).unwrap();
-    assert!(run.energy_drift < 1e-9, "{}", run.energy_drift);
+    assert!(run.energy_audit.max_relative_residual < 1e-9, "{:?}", run.energy_audit);
     assert!(run.input_work_j.last().unwrap().abs() > 1e-3);
 }
 
@@ -65,7 +65,7 @@ fn small_pendulum_swings_with_the_textbook_period() {
     let (a, omega) = (1e-4, 2.0 * std::f64::consts::PI / period);
     assert_eq!(run.t_s.len(), 401);
     for (k, &t) in run.t_s.iter().enumerate() {
-        let (q, qd) = (run.position_at(k)[0], run.velocity_at(k)[0]);
+        let (q, qd) = (run.row(k)[0], run.row(k)[1]);
         assert!((q - a * (omega * t).cos()).abs() < 1e-7 * a, "t = {t}: q = {q}");
         assert!((qd + a * omega * (omega * t).sin()).abs() < 1e-7 * a * omega, "t = {t}: q̇ = {qd}");
     }

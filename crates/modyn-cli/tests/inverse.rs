@@ -180,7 +180,7 @@ fn assert_energy_balance(name: &str, r: &InverseRun) {
     let change = e.kinetic_end_j - e.kinetic_start_j + e.potential_end_j - e.potential_start_j;
     let sum: f64 = r.modules.iter().map(|m| m.summary.net_work_j).sum();
     assert!((sum - change).abs() <= 1e-10 * scale, "{name}: Σ W = {sum} J vs ΔT + ΔV = {change} J");
-    assert!(e.max_relative_residual < 1e-10, "{name}: along the task {e:?}");
+    assert!(e.audit.max_relative_residual < 1e-10, "{name}: along the task {e:?}");
     for m in &r.modules {
         assert!(m.summary.positive_work_j >= m.summary.net_work_j - 1e-12 * scale, "{name}/{}", m.name);
         assert!(m.summary.positive_work_j >= 0.0);

@@ -27,7 +27,7 @@ fn energy_balance_holds_to_1e_8_at_tight_tolerance_in_all_four_cases() {
             let run = simulate(&v, &s, None).unwrap();
             let a = run.energy_audit;
             assert!(a.max_relative_residual < AUDIT_TOL, "case {n}, {:?}: {a:?}", v.wheel_energy);
-            assert!(a.max_kinetic_energy_j > 0.0);
+            assert!(a.scale_j > 0.0 && a.scale_j == run.kinetic_energy_j.iter().copied().fold(0.0, f64::max));
         }
     }
 }
@@ -49,11 +49,12 @@ fn both_methods_agree_at_tight_tolerance() {
     let v = builtin::articulated_inspection();
     let mut s = case(4, &v);
     s.tolerances = Tolerances { rtol: 1e-11, atol: 1e-13 };
-    let a = *simulate(&v, &s, None).unwrap().samples.last().unwrap();
+    let last = |run: modyn::sim::run::Run| run.row(run.len() - 1).to_vec();
+    let a = last(simulate(&v, &s, None).unwrap());
     s.method = modyn::sim::integrator::Method::Dop853;
-    let b = *simulate(&v, &s, None).unwrap().samples.last().unwrap();
+    let b = last(simulate(&v, &s, None).unwrap());
     // two methods' global errors, each ~1e-9 relative after 20 s of turning
-    for (x, y) in a.values().iter().zip(b.values()) {
+    for (x, y) in a.iter().zip(&b) {
         assert!((x - y).abs() < 1e-7 * y.abs().max(1.0), "{x} vs {y}");
     }
 }
@@ -76,10 +77,10 @@ fn free_response_conserves_energy_and_undamped_work_is_zero() {
     let mut s = case(1, &v);
     s.tolerances = Tolerances { rtol: 1e-10, atol: 1e-12 };
     let run = simulate(&v, &s, None).unwrap();
-    let e0 = run.samples[0].kinetic_energy_j;
-    for smp in &run.samples {
-        assert_eq!(smp.input_work_j, 0.0);
-        assert!((smp.kinetic_energy_j - e0).abs() < 1e-9 * e0);
+    let e0 = run.kinetic_energy_j[0];
+    for (e, w) in run.kinetic_energy_j.iter().zip(&run.input_work_j) {
+        assert_eq!(*w, 0.0);
+        assert!((e - e0).abs() < 1e-9 * e0);
     }
 }
 
@@ -96,14 +97,14 @@ fn damping_dissipates_what_the_joint_damper_takes() {
     let (tau, c) = (s.inputs.wheel_torque_nm.value(0.0), s.inputs.joint_damping_nms);
     assert!(c > 0.0 && s.inputs.wheel_damping_nms == 0.0 && s.inputs.joint_torque_nm.value(7.0) == 0.0);
     let run = simulate(&v, &s, Some(1e-3)).unwrap();
-    let n = run.samples.len() - 1;
+    let n = run.len() - 1;
     assert_eq!(n % 2, 0, "Simpson's rule wants an even number of intervals");
-    let power = |k: usize| c * run.samples[k].theta_dot_rad_s.powi(2);
-    let dt = run.samples[1].t_s - run.samples[0].t_s;
+    let theta_dot = run.column("theta_dot_rad_s");
+    let power = |k: usize| c * theta_dot[k].powi(2);
+    let dt = run.t_s[1] - run.t_s[0];
     let dissipated =
         dt / 3.0 * (power(0) + power(n) + (1..n).map(|k| if k % 2 == 1 { 4.0 } else { 2.0 } * power(k)).sum::<f64>());
-    let last = run.samples.last().unwrap();
-    let taken = tau * last.phi_b_rad - last.input_work_j;
+    let taken = tau * run.column("phi_b_rad")[n] - run.input_work_j[n];
     assert!(dissipated > 0.0 && (taken - dissipated).abs() < 1e-7 * dissipated, "{taken} J vs {dissipated} J");
 }
 
@@ -111,7 +112,7 @@ fn damping_dissipates_what_the_joint_damper_takes() {
 fn samples_are_every_dt_and_end_at_t_end() {
     let v = builtin::articulated_inspection();
     let run = simulate(&v, &case(2, &v), Some(0.3)).unwrap();
-    let t: Vec<f64> = run.samples.iter().map(|s| s.t_s).collect();
+    let t = &run.t_s;
     assert_eq!(t.len(), 68); // 0, 0.3, ..., 19.8, then 20
     assert!(t.windows(2).all(|w| w[1] > w[0]));
     assert_eq!(*t.last().unwrap(), 20.0);
@@ -158,9 +159,9 @@ fn energy_balance_holds_with_step_ramp_and_sine_inputs_and_unequal_lengths() {
     let run = simulate(&v, &s, None).unwrap();
     assert!(run.energy_audit.max_relative_residual < AUDIT_TOL, "{:?}", run.energy_audit);
     // nothing moves the wheels before the step: φ̇_b stays what the joint motion makes of it
-    let before = run.samples.iter().find(|x| x.t_s >= 2.4).unwrap();
-    let after = run.samples.iter().find(|x| x.t_s >= 5.0).unwrap();
-    assert!(after.phi_b_dot_rad_s > 10.0 * before.phi_b_dot_rad_s.abs());
+    let at = |t: f64| run.t_s.iter().position(|&s| s >= t).unwrap();
+    let phi_b_dot = run.column("phi_b_dot_rad_s");
+    assert!(phi_b_dot[at(5.0)] > 10.0 * phi_b_dot[at(2.4)].abs());
     s.inputs.joint_torque_nm = Program::Ramp { start_s: 1.0, end_s: 4.0, from: 0.0, to: 0.05 };
     let run = simulate(&v, &s, None).unwrap();
     assert!(run.energy_audit.max_relative_residual < AUDIT_TOL, "{:?}", run.energy_audit);

@@ -4,7 +4,8 @@ use std::path::{Path, PathBuf};
 
 use super::CsvOrJson;
 use modyn::model::Model;
-use modyn::report::vehicle::{Labelled, run_csv, run_json, write_plots};
+use modyn::report::run::run_csv;
+use modyn::report::vehicle::{Labelled, run_json, write_plots};
 use modyn::sim::vehicle::simulate;
 
 /// The flags of `modyn simulate`.
@@ -95,22 +96,23 @@ fn chain(
     format: CsvOrJson,
     out: Option<&Path>,
 ) -> anyhow::Result<()> {
-    use modyn::report::chain::{run_csv, run_json, write_plots};
+    use modyn::report::chain::{run_json, write_plots};
     let scenario = modyn::input::scenario::load_chain(scenario_path, c)?;
     let run = modyn::sim::chain::simulate(&modyn::model::ChainModel::compile(c), &scenario, sample_dt_s)?;
     let text = match format {
-        CsvOrJson::Csv => run_csv(c, &run),
+        CsvOrJson::Csv => run_csv(&run),
         CsvOrJson::Json => modyn::report::table::json_text(&run_json(c, &run)),
     };
     let summary = format!(
-        "{}: {} s simulated, {} RHS evaluations, {} steps ({} rejected), {:.3} ms; energy audit {:.2e} (relative)",
+        "{}: {} s simulated, {} RHS evaluations, {} steps ({} rejected), {:.3} ms; energy audit max |E − E(0) − W| = {:.3e} J ({:.2e} of max E)",
         scenario.name,
         scenario.t_end_s,
         run.stats.rhs_evaluations,
         run.stats.accepted_steps,
         run.stats.rejected_steps,
         run.wall_time_s * 1e3,
-        run.energy_drift
+        run.energy_audit.max_abs_residual_j,
+        run.energy_audit.max_relative_residual
     );
     deliver(out, &scenario.name, format, &text, &summary, &[model_path, scenario_path], |dir| {
         write_plots(dir, &scenario.name, c, &run)

@@ -42,6 +42,7 @@ use crate::math::roots::illinois;
 use crate::model::{Chain, ChainModel, JointKind};
 
 use super::laws::{Task, TaskProfile};
+use crate::sim::run::EnergyAudit;
 use crate::sim::sampling::{SampleGrid, SamplingError, sample_capacity};
 
 /// Quadrature pieces are at most `duration_s / MIN_PIECES` long.
@@ -110,9 +111,10 @@ pub struct ModuleSummary {
     pub net_work_j: f64,
 }
 
-/// Energy audit: the drives' total work equals the change in kinetic plus potential energy.
+/// The energy balance of a task: the drives' total work equals the change in kinetic plus
+/// potential energy, at the end and (the audit) all along.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct EnergyAudit {
+pub struct EnergyBalance {
     /// T at t = 0 [J].
     pub kinetic_start_j: f64,
     /// T at the end [J].
@@ -125,11 +127,9 @@ pub struct EnergyAudit {
     pub net_work_j: f64,
     /// Σ work − (ΔT + ΔV) at the end [J].
     pub residual_j: f64,
-    /// max over the samples of |T + V − (T + V)(0) − W(t)| [J].
-    pub max_abs_residual_j: f64,
-    /// `max_abs_residual_j` divided by the total positive work (1 if that is 0 and the
-    /// residual is not).
-    pub max_relative_residual: f64,
+    /// max over the samples of |T + V − (T + V)(0) − W(t)|, against the total positive work.
+    #[serde(flatten)]
+    pub audit: EnergyAudit,
 }
 
 /// Inverse dynamics of a chain along a task, sampled.
@@ -141,8 +141,8 @@ pub struct InverseRun {
     pub t_s: Vec<f64>,
     /// One entry per module, base first.
     pub modules: Vec<ModuleRun>,
-    /// The energy audit.
-    pub energy: EnergyAudit,
+    /// The energy balance and its audit.
+    pub energy: EnergyBalance,
     /// Number of quadrature pieces the totals were integrated over.
     pub quadrature_pieces: usize,
 }
@@ -528,26 +528,18 @@ pub fn inverse(model: &ChainModel, task: &Task, sample_dt_s: f64) -> Result<Inve
     }
     let net_work: f64 = modules.iter().map(|m| m.summary.net_work_j).sum();
     let residual = net_work - (kinetic_end + potential_end - energy_start);
-    let relative = if positive_total > 0.0 {
-        max_residual / positive_total
-    } else if max_residual > 0.0 {
-        1.0
-    } else {
-        0.0
-    };
     Ok(InverseRun {
         sample_dt_s,
         t_s: times,
         modules,
-        energy: EnergyAudit {
+        energy: EnergyBalance {
             kinetic_start_j: kinetic_start,
             kinetic_end_j: kinetic_end,
             potential_start_j: potential_start,
             potential_end_j: potential_end,
             net_work_j: net_work,
             residual_j: residual,
-            max_abs_residual_j: max_residual,
-            max_relative_residual: relative,
+            audit: EnergyAudit::from_residual(max_residual, positive_total),
         },
         quadrature_pieces: pieces,
     })

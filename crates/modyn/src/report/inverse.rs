@@ -187,8 +187,8 @@ pub fn summary_text(chain: &Chain, task: &Task, run: &InverseRun) -> String {
         num(dt),
         num(dv),
         e.residual_j,
-        e.max_abs_residual_j,
-        e.max_relative_residual
+        e.audit.max_abs_residual_j,
+        e.audit.max_relative_residual
     );
     out
 }

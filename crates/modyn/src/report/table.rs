@@ -82,6 +82,17 @@ pub fn csv<const N: usize>(columns: &[&str; N], rows: impl Iterator<Item = [f64;
     csv_optional(columns, rows.map(|r| r.map(Some)))
 }
 
+/// A CSV document with a header of any length and rows of numbers.
+pub fn csv_rows(columns: &[String], rows: impl Iterator<Item = Vec<f64>>) -> String {
+    let mut out = columns.join(",");
+    out.push('\n');
+    for row in rows {
+        out += &row.iter().map(|&x| shortest(x)).collect::<Vec<_>>().join(",");
+        out.push('\n');
+    }
+    out
+}
+
 /// [`csv`] with missing values: `None` is an empty field.
 pub fn csv_optional<const N: usize>(columns: &[&str; N], rows: impl Iterator<Item = [Option<f64>; N]>) -> String {
     let mut out = columns.join(",");

@@ -6,38 +6,18 @@ use std::path::{Path, PathBuf};
 use nalgebra::SVector;
 
 use super::plot::{Figure, Panel, PlotError, Series, write_figures};
-use super::table::{csv, fmt, markdown};
+use super::table::{fmt, markdown};
 use crate::dynamics::vehicle::trailer_position;
 use crate::model::{Vehicle, WheelEnergy};
 use crate::sim::integrator::Tolerances;
+use crate::sim::run::Run;
 use crate::sim::scenario::Scenario;
-use crate::sim::vehicle::{CSV_COLUMNS, Run, SimError, simulate};
+use crate::sim::vehicle::{SimError, simulate};
 
-/// The run as CSV (columns [`CSV_COLUMNS`]).
-pub fn run_csv(run: &Run) -> String {
-    csv(&CSV_COLUMNS, run.samples.iter().map(|s| s.values()))
-}
-
-/// The run as JSON: the same series column by column, the solver's statistics and the audit.
+/// The run as JSON ([`super::run::run_json`]) with the model and the scenario.
 pub fn run_json(vehicle: &Vehicle, scenario: &Scenario, run: &Run) -> serde_json::Value {
-    let series: serde_json::Map<String, serde_json::Value> = CSV_COLUMNS
-        .iter()
-        .enumerate()
-        .map(|(k, name)| (name.to_string(), run.samples.iter().map(|s| s.values()[k]).collect::<Vec<f64>>().into()))
-        .collect();
-    serde_json::json!({
-        "model": vehicle.name,
-        "wheel_energy": vehicle.wheel_energy,
-        "scenario": scenario,
-        "series": series,
-        "stats": {
-            "rhs_evaluations": run.stats.rhs_evaluations,
-            "accepted_steps": run.stats.accepted_steps,
-            "rejected_steps": run.stats.rejected_steps,
-            "wall_time_s": run.wall_time_s,
-        },
-        "energy_audit": run.energy_audit,
-    })
+    let head = serde_json::json!({ "model": vehicle.name, "wheel_energy": vehicle.wheel_energy, "scenario": scenario });
+    super::run::run_json(run, head)
 }
 
 /// One run to plot, with its legend label.
@@ -66,25 +46,25 @@ struct Columns {
 }
 
 fn columns(v: &Vehicle, run: &Run) -> Columns {
-    let s = &run.samples;
-    let e0 = s.first().map_or(0.0, |s| s.kinetic_energy_j);
-    let trailer: Vec<[f64; 2]> = s
-        .iter()
-        .map(|s| trailer_position(v, &SVector::from([s.x_m, s.y_m, s.psi_rad, s.theta_rad, 0.0, 0.0])))
-        .collect();
+    let e = &run.kinetic_energy_j;
+    let e0 = e.first().copied().unwrap_or(0.0);
+    let (x, y, psi, theta) = (run.column("x_m"), run.column("y_m"), run.column("psi_rad"), run.column("theta_rad"));
+    let trailer: Vec<[f64; 2]> =
+        (0..run.len()).map(|k| trailer_position(v, &SVector::from([x[k], y[k], psi[k], theta[k], 0.0, 0.0]))).collect();
+    let degrees = |c: Vec<f64>| c.into_iter().map(f64::to_degrees).collect();
     Columns {
-        t: s.iter().map(|s| s.t_s).collect(),
-        x: s.iter().map(|s| s.x_m).collect(),
-        y: s.iter().map(|s| s.y_m).collect(),
+        t: run.t_s.clone(),
         x_t: trailer.iter().map(|p| p[0]).collect(),
         y_t: trailer.iter().map(|p| p[1]).collect(),
-        phi_deg: s.iter().map(|s| s.phi_b_rad.to_degrees()).collect(),
-        phi_dot: s.iter().map(|s| s.phi_b_dot_rad_s).collect(),
-        theta_deg: s.iter().map(|s| s.theta_rad.to_degrees()).collect(),
-        theta_dot: s.iter().map(|s| s.theta_dot_rad_s).collect(),
-        energy: s.iter().map(|s| s.kinetic_energy_j).collect(),
-        energy_budget: s.iter().map(|s| e0 + s.input_work_j).collect(),
-        residual: s.iter().map(|s| s.kinetic_energy_j - e0 - s.input_work_j).collect(),
+        phi_deg: degrees(run.column("phi_b_rad")),
+        phi_dot: run.column("phi_b_dot_rad_s"),
+        theta_deg: degrees(theta),
+        theta_dot: run.column("theta_dot_rad_s"),
+        energy: e.clone(),
+        energy_budget: run.input_work_j.iter().map(|w| e0 + w).collect(),
+        residual: e.iter().zip(&run.input_work_j).map(|(e, w)| e - e0 - w).collect(),
+        x,
+        y,
     }
 }
 
@@ -252,21 +232,24 @@ pub fn cases_section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportErro
             let tight =
                 simulate(v, &Scenario { tolerances: AUDIT_TOLERANCES, ..scenario.clone() }, None).map_err(sim_err)?;
             let mode = v.wheel_energy.key();
-            crate::io::write_atomic(&dir.join(format!("{}-{mode}.csv", scenario.name)), run_csv(&run).as_bytes())?;
-            let (first, last) = (run.samples[0], *run.samples.last().expect("a run has samples"));
+            let csv = super::run::run_csv(&run);
+            crate::io::write_atomic(&dir.join(format!("{}-{mode}.csv", scenario.name)), csv.as_bytes())?;
+            let last = run.row(run.len() - 1); // phi_b, θ, φ̇_b, θ̇, x, y, ψ
+            let energy = |e: &[f64]| (e[0], e[e.len() - 1]);
+            let (e_first, e_last) = energy(&run.kinetic_energy_j);
             rows.push(vec![
                 scenario.name.clone(),
                 mode.into(),
-                fmt(last.phi_b_rad),
-                fmt(last.theta_rad.to_degrees()),
-                fmt(last.phi_b_dot_rad_s),
-                fmt(last.theta_dot_rad_s),
-                fmt(last.x_m),
-                fmt(last.y_m),
-                fmt(last.psi_rad.to_degrees()),
-                fmt(first.kinetic_energy_j),
-                fmt(last.kinetic_energy_j),
-                fmt(last.input_work_j),
+                fmt(last[0]),
+                fmt(last[1].to_degrees()),
+                fmt(last[2]),
+                fmt(last[3]),
+                fmt(last[4]),
+                fmt(last[5]),
+                fmt(last[6].to_degrees()),
+                fmt(e_first),
+                fmt(e_last),
+                fmt(run.input_work_j[run.len() - 1]),
                 run.stats.rhs_evaluations.to_string(),
                 format!("{} ({})", run.stats.accepted_steps, run.stats.rejected_steps),
                 format!("{:.1e}", run.energy_audit.max_relative_residual),

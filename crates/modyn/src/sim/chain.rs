@@ -11,8 +11,9 @@ use nalgebra::SVector;
 
 use super::inputs::Program;
 use super::integrator::{
-    DenseOutput, Ending, IntegrationError, Integrator, Method, NoEvent, OdeSystem, Solver, Stats, Tolerances,
+    DenseOutput, Ending, IntegrationError, Integrator, Method, NoEvent, OdeSystem, Solver, Tolerances,
 };
+use super::run::Run;
 use super::sampling::{SampleGrid, SamplingError, sample_capacity};
 use crate::dynamics::chain::{Workspace, forward, kinetic_energy, potential_energy};
 use crate::model::ChainModel;
@@ -41,44 +42,6 @@ pub struct ChainScenario {
     pub method: Method,
     /// Output spacing [s].
     pub sample_dt_s: f64,
-}
-
-/// A chain simulation's output.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ChainRun {
-    /// Sample times [s].
-    pub t_s: Vec<f64>,
-    /// Number of modules n.
-    pub dof: usize,
-    /// Positions, n per sample, sample after sample [m | rad].
-    pub position: Vec<f64>,
-    /// Velocities, n per sample [m/s | rad/s].
-    pub velocity: Vec<f64>,
-    /// Kinetic energy per sample [J].
-    pub kinetic_energy_j: Vec<f64>,
-    /// Potential energy per sample [J].
-    pub potential_energy_j: Vec<f64>,
-    /// Work of the inputs and the damping since t = 0 [J].
-    pub input_work_j: Vec<f64>,
-    /// Integrator work.
-    pub stats: Stats,
-    /// Wall time of the integration (with sampling) [s].
-    pub wall_time_s: f64,
-    /// Energy audit: max_t |E(t) − E(0) − W(t)| over the largest of T(t) and |V(t) − V(0)|,
-    /// with E = T + V; zero for exact dynamics.
-    pub energy_drift: f64,
-}
-
-impl ChainRun {
-    /// Positions at sample k.
-    pub fn position_at(&self, k: usize) -> &[f64] {
-        &self.position[k * self.dof..(k + 1) * self.dof]
-    }
-
-    /// Velocities at sample k.
-    pub fn velocity_at(&self, k: usize) -> &[f64] {
-        &self.velocity[k * self.dof..(k + 1) * self.dof]
-    }
 }
 
 /// The simulation failed.
@@ -139,12 +102,19 @@ impl<const S: usize> OdeSystem<S> for ChainOde<'_> {
     }
 }
 
+/// The state columns of a chain run: each module's `NAME_pos_{m|rad}`, then its
+/// `NAME_vel_{m_s|rad_s}`.
+pub fn state_columns(chain: &crate::model::Chain) -> Vec<String> {
+    let unit = |m: &crate::model::ChainModule, lin: &str, ang: &str| {
+        if m.kind == crate::model::JointKind::Translation { lin.to_string() } else { ang.to_string() }
+    };
+    let pos = chain.modules.iter().map(|m| format!("{}_pos_{}", m.name, unit(m, "m", "rad")));
+    let vel = chain.modules.iter().map(|m| format!("{}_vel_{}", m.name, unit(m, "m_s", "rad_s")));
+    pos.chain(vel).collect()
+}
+
 /// Simulates `scenario` on `model`, sampling every `sample_dt_s` (the scenario's if `None`).
-pub fn simulate(
-    model: &ChainModel,
-    scenario: &ChainScenario,
-    sample_dt_s: Option<f64>,
-) -> Result<ChainRun, ChainSimError> {
+pub fn simulate(model: &ChainModel, scenario: &ChainScenario, sample_dt_s: Option<f64>) -> Result<Run, ChainSimError> {
     macro_rules! dispatch {
         ($($n:literal => $s:literal),*) => {
             match model.dof() {
@@ -160,7 +130,7 @@ fn run<const S: usize>(
     model: &ChainModel,
     scenario: &ChainScenario,
     sample_dt_s: Option<f64>,
-) -> Result<ChainRun, ChainSimError> {
+) -> Result<Run, ChainSimError> {
     let n = model.dof();
     let dt = sample_dt_s.unwrap_or(scenario.sample_dt_s);
     let mut y0 = SVector::<f64, S>::zeros();
@@ -180,27 +150,12 @@ fn run<const S: usize>(
     };
     let mut energy_ws = Workspace::new(model);
     let capacity = sample_capacity(scenario.t_end_s, dt)?;
-    let mut out = ChainRun {
-        t_s: Vec::with_capacity(capacity),
-        dof: n,
-        position: Vec::with_capacity(capacity * n),
-        velocity: Vec::with_capacity(capacity * n),
-        kinetic_energy_j: Vec::with_capacity(capacity),
-        potential_energy_j: Vec::with_capacity(capacity),
-        input_work_j: Vec::with_capacity(capacity),
-        stats: Stats::default(),
-        wall_time_s: 0.0,
-        energy_drift: 0.0,
-    };
+    let mut out = Run::with_columns(state_columns(model.chain()), capacity, true);
     // samples go into buffers sized up front: nothing allocates while integrating
-    let mut record = |out: &mut ChainRun, t: f64, y: &SVector<f64, S>| {
+    let mut record = |out: &mut Run, t: f64, y: &SVector<f64, S>| {
         let (q, qd) = (&y.as_slice()[..n], &y.as_slice()[n..2 * n]);
-        out.kinetic_energy_j.push(kinetic_energy(model, &mut energy_ws, q, qd));
-        out.potential_energy_j.push(potential_energy(model, q));
-        out.input_work_j.push(y[2 * n]);
-        out.t_s.push(t);
-        out.position.extend_from_slice(q);
-        out.velocity.extend_from_slice(qd);
+        let (kinetic, potential) = (kinetic_energy(model, &mut energy_ws, q, qd), potential_energy(model, q));
+        out.push(t, &y.as_slice()[..2 * n], kinetic, potential, y[2 * n]);
     };
     record(&mut out, 0.0, &y0);
     let mut breaks: Vec<f64> =
@@ -233,14 +188,6 @@ fn run<const S: usize>(
     }
     out.wall_time_s = started.elapsed().as_secs_f64();
     // energy balance: E = T + V changes by the work W
-    let e0 = out.kinetic_energy_j[0] + out.potential_energy_j[0];
-    let (mut worst, mut scale) = (0.0f64, 0.0f64);
-    for k in 0..out.t_s.len() {
-        let e = out.kinetic_energy_j[k] + out.potential_energy_j[k];
-        worst = worst.max((e - e0 - out.input_work_j[k]).abs());
-        scale =
-            scale.max(out.kinetic_energy_j[k].abs()).max((out.potential_energy_j[k] - out.potential_energy_j[0]).abs());
-    }
-    out.energy_drift = if scale > 0.0 { worst / scale } else { 0.0 };
+    out.audit();
     Ok(out)
 }

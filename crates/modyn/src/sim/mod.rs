@@ -4,6 +4,7 @@
 pub mod chain;
 pub mod inputs;
 pub mod integrator;
+pub mod run;
 pub mod sampling;
 pub mod scenario;
 pub mod vehicle;

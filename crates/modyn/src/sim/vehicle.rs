@@ -13,6 +13,7 @@ use std::time::Instant;
 use nalgebra::{SVector, Vector2};
 
 use super::integrator::{DenseOutput, Ending, Event, IntegrationError, Integrator, OdeSystem, Solver, Stats};
+use super::run::Run;
 use super::sampling::{SampleGrid, SamplingError, sample_capacity};
 use super::scenario::Scenario;
 use crate::dynamics::vehicle::BodySpeeds;
@@ -62,116 +63,15 @@ impl Event<STATE_LEN> for SingularityEvent<'_> {
     }
 }
 
-/// One output sample; the fields are the CSV columns, in order.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct Sample {
-    /// Time [s].
-    pub t_s: f64,
-    /// φ_b [rad].
-    pub phi_b_rad: f64,
-    /// θ [rad].
-    pub theta_rad: f64,
-    /// φ̇_b [rad/s].
-    pub phi_b_dot_rad_s: f64,
-    /// θ̇ [rad/s].
-    pub theta_dot_rad_s: f64,
-    /// x_b [m].
-    pub x_m: f64,
-    /// y_b [m].
-    pub y_m: f64,
-    /// ψ_b [rad].
-    pub psi_rad: f64,
-    /// ½ η̇ᵀ M̄ η̇ [J].
-    pub kinetic_energy_j: f64,
-    /// ∫ Γ̄·η̇ dt [J].
-    pub input_work_j: f64,
-}
+/// The run's state columns: y without the work, which is the run's `input_work_j`.
+pub const STATE_COLUMNS: [&str; 7] =
+    ["phi_b_rad", "theta_rad", "phi_b_dot_rad_s", "theta_dot_rad_s", "x_m", "y_m", "psi_rad"];
 
-/// The CSV header, matching [`Sample`]'s fields.
-pub const CSV_COLUMNS: [&str; 10] = [
-    "t_s",
-    "phi_b_rad",
-    "theta_rad",
-    "phi_b_dot_rad_s",
-    "theta_dot_rad_s",
-    "x_m",
-    "y_m",
-    "psi_rad",
-    "kinetic_energy_j",
-    "input_work_j",
-];
-
-impl Sample {
-    fn new(vehicle: &Vehicle, t: f64, y: &SVector<f64, STATE_LEN>) -> Sample {
-        let eta_dot = Vector2::new(y[2], y[3]);
-        Sample {
-            t_s: t,
-            phi_b_rad: y[0],
-            theta_rad: y[1],
-            phi_b_dot_rad_s: y[2],
-            theta_dot_rad_s: y[3],
-            x_m: y[4],
-            y_m: y[5],
-            psi_rad: y[6],
-            kinetic_energy_j: crate::dynamics::vehicle::reduced_kinetic_energy(vehicle, y[1], &eta_dot),
-            input_work_j: y[7],
-        }
-    }
-
-    /// The values in [`CSV_COLUMNS`] order.
-    pub fn values(&self) -> [f64; 10] {
-        [
-            self.t_s,
-            self.phi_b_rad,
-            self.theta_rad,
-            self.phi_b_dot_rad_s,
-            self.theta_dot_rad_s,
-            self.x_m,
-            self.y_m,
-            self.psi_rad,
-            self.kinetic_energy_j,
-            self.input_work_j,
-        ]
-    }
-}
-
-/// Energy balance of a run: E(t) − E(0) − W(t) should vanish.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct EnergyAudit {
-    /// max_t |E(t) − E(0) − W(t)| [J].
-    pub max_abs_residual_j: f64,
-    /// The same divided by max_t E(t) (by max |W| if E is identically 0).
-    pub max_relative_residual: f64,
-    /// max_t E(t) [J].
-    pub max_kinetic_energy_j: f64,
-}
-
-impl EnergyAudit {
-    /// Audits the samples of a run.
-    pub fn of(samples: &[Sample]) -> EnergyAudit {
-        let e0 = samples.first().map_or(0.0, |s| s.kinetic_energy_j);
-        let residual = samples.iter().map(|s| (s.kinetic_energy_j - e0 - s.input_work_j).abs()).fold(0.0, f64::max);
-        let max_e = samples.iter().map(|s| s.kinetic_energy_j).fold(0.0, f64::max);
-        let scale = if max_e > 0.0 { max_e } else { samples.iter().map(|s| s.input_work_j.abs()).fold(0.0, f64::max) };
-        EnergyAudit {
-            max_abs_residual_j: residual,
-            max_relative_residual: if scale > 0.0 { residual / scale } else { 0.0 },
-            max_kinetic_energy_j: max_e,
-        }
-    }
-}
-
-/// A finished simulation.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Run {
-    /// Samples every `sample_dt_s` from 0, and at the end.
-    pub samples: Vec<Sample>,
-    /// Integrator work.
-    pub stats: Stats,
-    /// Wall time of the integration alone (no output) [s].
-    pub wall_time_s: f64,
-    /// Energy balance.
-    pub energy_audit: EnergyAudit,
+/// Appends the sample of state `y` at `t`: its columns, ½ η̇ᵀ M̄ η̇ and the work.
+fn record(run: &mut Run, vehicle: &Vehicle, t: f64, y: &SVector<f64, STATE_LEN>) {
+    let eta_dot = Vector2::new(y[2], y[3]);
+    let kinetic = crate::dynamics::vehicle::reduced_kinetic_energy(vehicle, y[1], &eta_dot);
+    run.push(t, &y.as_slice()[..7], kinetic, 0.0, y[7]);
 }
 
 /// The simulation could not be completed.
@@ -211,8 +111,9 @@ pub fn simulate(vehicle: &Vehicle, scenario: &Scenario, sample_dt_s: Option<f64>
         init.psi_rad,
         0.0,
     ]);
-    let mut samples = Vec::with_capacity(sample_capacity(t_end, dt)?);
-    samples.push(Sample::new(vehicle, 0.0, &y));
+    let columns = STATE_COLUMNS.map(String::from).to_vec();
+    let mut run = Run::with_columns(columns, sample_capacity(t_end, dt)?, false);
+    record(&mut run, vehicle, 0.0, &y);
     // pieces between the inputs' discontinuities, so that no step straddles one
     let mut breaks: Vec<f64> = [scenario.inputs.wheel_torque_nm, scenario.inputs.joint_torque_nm]
         .iter()
@@ -236,7 +137,7 @@ pub fn simulate(vehicle: &Vehicle, scenario: &Scenario, sample_dt_s: Option<f64>
             integrator.integrate(&mut ode, t0, y, t1, &event, |step: &dyn DenseOutput<STATE_LEN>| {
                 while grid.time(next_sample) <= step.t1() {
                     let t = grid.time(next_sample);
-                    samples.push(Sample::new(vehicle, t, &step.eval(t)));
+                    record(&mut run, vehicle, t, &step.eval(t));
                     next_sample += 1;
                 }
             })?;
@@ -250,12 +151,13 @@ pub fn simulate(vehicle: &Vehicle, scenario: &Scenario, sample_dt_s: Option<f64>
         t0 = t1;
         wall = started.elapsed().as_secs_f64();
     }
-    if samples.last().is_some_and(|s| s.t_s < t_end) {
-        samples.push(Sample::new(vehicle, t_end, &y));
+    if run.t_s.last().is_some_and(|&t| t < t_end) {
+        record(&mut run, vehicle, t_end, &y);
     }
-    if samples.iter().any(|s| s.values().iter().any(|x| !x.is_finite())) {
+    if run.first_non_finite().is_some() || run.kinetic_energy_j.iter().any(|e| !e.is_finite()) {
         return Err(SimError::Integration(IntegrationError::NonFinite { t_s: t_end }));
     }
-    let energy_audit = EnergyAudit::of(&samples);
-    Ok(Run { samples, stats, wall_time_s: wall, energy_audit })
+    (run.stats, run.wall_time_s) = (stats, wall);
+    run.audit();
+    Ok(run)
 }

@@ -27,7 +27,7 @@ use num_traits::Zero;
 
 use super::derive::{ChainSymbols, SymbolicError, Symbols, chain_symbols};
 use super::expr::{Expr, Var, VarKind};
-use super::trace::{Node, Program, Sym, record};
+use super::trace::{Node, Program, Sym, record_simplified};
 use crate::dynamics::chain::{Workspace, coriolis_matrix, crba, gravity};
 use crate::math::spatial::Number;
 use crate::model::{Chain, ChainModel, JointKind, ModuleConstants};
@@ -94,7 +94,7 @@ pub fn chain_code(chain: &Chain, numeric: bool) -> Result<EomCode, SymbolicError
     let ChainSymbols { symbols, modules, gravity: g } = chain_symbols(chain)?;
     let values = symbols.values();
     let n = chain.dof();
-    let ((mass, coriolis, gravity_vector), program) = record(|| {
+    let ((mass, coriolis, gravity_vector), program) = record_simplified(|| {
         let sym = |e: &Expr| sym_of(e, numeric.then_some(values.as_slice()));
         let constants: Vec<ModuleConstants<Sym>> = modules.iter().map(|m| m.map(sym)).collect();
         let model = ChainModel::from_constants(chain, &constants, Vector3::from_fn(|k, _| sym(&g[k])));

@@ -4,9 +4,11 @@
 //! algorithm unrolled for one model, with
 //! - constants folded (with `--numeric-params` every model number is a constant, so a joint
 //!   axis along z turns most of a rotation's nine entries into 0 and 1 and they vanish),
-//! - exact identities applied (x + 0, x · 1, x · 0, −(−x), x − (−y), and the cancellations
-//!   x − (x − y) = y, (x + y) − x = y, x + (y − x) = y, which a rotation's 1 − (1 − cos q)
-//!   needs), and
+//! - exact identities applied (x + 0, x · 1, x · 0, −(−x), x − (−y)), which leave every
+//!   result equal to the untraced algorithm's to the bit — and, for code emission only
+//!   ([`record_simplified`]), the cancellations x − (x − y) = y, (x + y) − x = y,
+//!   x + (y − x) = y (a rotation's 1 − (1 − cos q) is cos q), exact in real arithmetic but not
+//!   in floating point, and
 //! - common subexpressions shared: nodes are hash-consed, so an expression computed twice is one
 //!   node.
 //!
@@ -100,6 +102,8 @@ impl Node {
 pub struct Program {
     nodes: Vec<Node>,
     index: HashMap<Node, Sym>,
+    /// Whether the real-arithmetic cancellations apply ([`record_simplified`]).
+    cancel: bool,
 }
 
 impl Program {
@@ -156,8 +160,8 @@ impl Program {
                 _ => match (negated(self, a), negated(self, b), self.node(a), self.node(b)) {
                     (_, Some(nb), _, _) => self.push(Node::Sub(a, nb)),
                     (Some(na), _, _, _) => self.push(Node::Sub(b, na)),
-                    (_, _, _, Node::Sub(y, x)) if x == a => y, // a + (y − a)
-                    (_, _, Node::Sub(y, x), _) if x == b => y, // (y − b) + b
+                    (_, _, _, Node::Sub(y, x)) if self.cancel && x == a => y, // a + (y − a)
+                    (_, _, Node::Sub(y, x), _) if self.cancel && x == b => y, // (y − b) + b
                     _ => self.intern(Node::Add(a.min(b), a.max(b))),
                 },
             },
@@ -168,9 +172,9 @@ impl Program {
                 _ if a == b => self.constant(0.0),
                 _ => match (negated(self, b), self.node(a), self.node(b)) {
                     (Some(nb), _, _) => self.push(Node::Add(a, nb)),
-                    (_, _, Node::Sub(x, y)) if x == a => y, // a − (a − y)
-                    (_, Node::Add(x, y), _) if x == b => y, // (b + y) − b
-                    (_, Node::Add(x, y), _) if y == b => x, // (x + b) − b
+                    (_, _, Node::Sub(x, y)) if self.cancel && x == a => y, // a − (a − y)
+                    (_, Node::Add(x, y), _) if self.cancel && x == b => y, // (b + y) − b
+                    (_, Node::Add(x, y), _) if self.cancel && y == b => x, // (x + b) − b
                     _ => self.intern(Node::Sub(a, b)),
                 },
             },
@@ -240,10 +244,20 @@ impl Drop for Recording {
 /// Runs `f` with a fresh program recording on this thread; returns f's result (which holds the
 /// `Sym`s of interest) and the program. Panics if a recording is already running on this thread.
 pub fn record<R>(f: impl FnOnce() -> R) -> (R, Program) {
+    record_with(false, f)
+}
+
+/// [`record`] with the cancellations of real arithmetic as well: shorter code, whose results
+/// differ from the untraced algorithm's by rounding (for code emission).
+pub fn record_simplified<R>(f: impl FnOnce() -> R) -> (R, Program) {
+    record_with(true, f)
+}
+
+fn record_with<R>(cancel: bool, f: impl FnOnce() -> R) -> (R, Program) {
     RECORDING.with(|r| {
         let mut slot = r.borrow_mut();
         assert!(slot.is_none(), "trace::record is not reentrant");
-        *slot = Some(Program::default());
+        *slot = Some(Program { cancel, ..Program::default() });
     });
     let guard = Recording;
     let out = f();
@@ -335,7 +349,7 @@ mod tests {
     /// 1 − (1 − cos q) is cos q (fix 11), and the other cancellations of a sum by its part.
     #[test]
     fn a_sum_less_its_part_is_the_other_part() {
-        let ((folded, c, x, y, sums), _) = record(|| {
+        let ((folded, c, x, y, sums), _) = record_simplified(|| {
             let (x, y) = (Sym::input(Var::q(0)), Sym::input(Var::param(0)));
             let one = Sym::constant(1.0);
             let (_, c) = x.sin_and_cos();
@@ -346,6 +360,12 @@ mod tests {
         assert_eq!(folded, c);
         assert_eq!(sums, [y, y, y, y]);
         assert_ne!(x, y);
+        // a plain recording keeps them: its results are the algorithm's to the bit
+        let ((folded, c), _) = record(|| {
+            let (_, c) = Sym::input(Var::q(0)).sin_and_cos();
+            (Sym::constant(1.0) - (Sym::constant(1.0) - c), c)
+        });
+        assert_ne!(folded, c);
     }
 
     #[test]

@@ -338,10 +338,10 @@ impl VehicleEquations {
     /// folded in.
     pub fn code(&self, numeric: bool) -> super::emit::EomCode {
         use super::emit::{Entries, sym_of};
-        use super::trace::{Sym, record};
+        use super::trace::{Sym, record_simplified};
         let values = self.symbols.values();
         let values = numeric.then_some(values.as_slice());
-        let ((mass, coriolis, zero), program) = record(|| {
+        let ((mass, coriolis, zero), program) = record_simplified(|| {
             let over = |rows: &[Vec<Expr>], den: &Expr| -> Vec<Vec<Sym>> {
                 let inv = sym_of(den, values).recip();
                 rows.iter().map(|row| row.iter().map(|e| sym_of(e, values) * inv).collect()).collect()
