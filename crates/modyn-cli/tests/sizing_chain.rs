@@ -28,7 +28,7 @@ fn shipped_task_run(chain: &modyn::model::Chain) -> modyn::motion::inverse::Inve
 fn base_screw_at_the_operating_point_follows_the_vendor_formula() {
     let c = builtin::trttr_demining();
     let point = c.operating_point.clone().expect("shipped with section 4's point");
-    let s = screw_at_state(&c, 0, &point).unwrap();
+    let s = screw_at_state(&ChainModel::compile(&c), 0, &point).unwrap();
     // eq 30 with the model's masses (166.88 kg) and |g| = 9.81, not the paper's 9.8
     assert!(rel(s.friction_force_n, 0.02 * 166.88 * 9.81) < TOL);
     assert!(rel(guide_friction_n(&c, 0, 0.02), s.friction_force_n) < TOL);
@@ -52,7 +52,7 @@ fn base_screw_at_the_operating_point_follows_the_vendor_formula() {
 fn at_the_operating_point_every_motor_is_judged_against_the_points_own_requirements() {
     use modyn::sizing::selection::{CheckKind, Verdict};
     let c = builtin::trttr_demining();
-    let s = screw_at_state(&c, 0, c.operating_point.as_ref().unwrap()).unwrap();
+    let s = screw_at_state(&ChainModel::compile(&c), 0, c.operating_point.as_ref().unwrap()).unwrap();
     let cat = modyn::input::builtin::catalogue();
     let limits = Limits::default();
     let sel = select_at_state(&cat, &s, &limits).unwrap();
@@ -118,7 +118,7 @@ fn lossless_drives_pass_the_joint_power_to_the_motor_unchanged() {
     let c = without_losses(false);
     let run = shipped_task_run(&c);
     let cat = modyn::input::builtin::catalogue();
-    let drives = drives_along(&c, &run, &cat, &Limits::default()).unwrap();
+    let drives = drives_along(&ChainModel::compile(&c), &run, &cat, &Limits::default()).unwrap();
     assert_eq!(drives.iter().map(|d| d.module.as_str()).collect::<Vec<_>>(), ["v1", "q1"]);
     for d in &drives {
         let i = c.modules.iter().position(|m| m.name == d.module).unwrap();
@@ -140,7 +140,7 @@ fn guide_friction_and_the_screw_shaft_take_their_power_at_every_sample() {
     let c = without_losses(true);
     let run = shipped_task_run(&c);
     let cat = modyn::input::builtin::catalogue();
-    let drives = drives_along(&c, &run, &cat, &Limits::default()).unwrap();
+    let drives = drives_along(&ChainModel::compile(&c), &run, &cat, &Limits::default()).unwrap();
     let v1 = &run.modules[0];
     let (friction_n, lead_m) = (0.02 * 166.88 * 9.81, 0.008);
     let shaft_kg_m2 = PI * 7850.0 * 1.0 * 0.03f64.powi(4) / 32.0;
@@ -161,7 +161,7 @@ fn the_screw_checks_run_on_the_shipped_model() {
     let c = builtin::trttr_demining();
     let run = shipped_task_run(&c);
     let cat = modyn::input::builtin::catalogue();
-    let drives = drives_along(&c, &run, &cat, &Limits::default()).unwrap();
+    let drives = drives_along(&ChainModel::compile(&c), &run, &cat, &Limits::default()).unwrap();
     let screw = drives[0].screw.as_ref().expect("v1 is a ball screw");
     // the model gives root diameter, length and fixity: critical speed and buckling are checked
     assert!(screw.critical_speed.is_ok() && screw.buckling.is_ok());
@@ -186,7 +186,7 @@ fn size_prints_table_1s_keys_and_a_motor_as_json() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let c = builtin::trttr_demining();
-    let s = screw_at_state(&c, 0, c.operating_point.as_ref().unwrap()).unwrap();
+    let s = screw_at_state(&ChainModel::compile(&c), 0, c.operating_point.as_ref().unwrap()).unwrap();
     // the command prints what the library computes (1e-15: serde_json's float parsing may be
     // off by an ulp)
     for (key, value) in [

@@ -16,12 +16,14 @@ fn size_and_inverse_agree_on_every_shipped_task() {
     for (path, model_file, _) in TASKS {
         let mut c = chain(model_file).expect("a shipped chain");
         let t = task(path, &c).expect("a shipped task");
-        let run = inverse(&ChainModel::compile(&c), &t, DEFAULT_SAMPLE_DT_S).unwrap();
+        let model = ChainModel::compile(&c);
+        let run = inverse(&model, &t, DEFAULT_SAMPLE_DT_S).unwrap();
         for (drive, scale) in [(Drive::Direct, 1.0), (Drive::Gearbox { ratio: 4.0, efficiency: 1.0 }, 0.25)] {
             for m in &mut c.modules {
                 m.drive = Some(drive);
             }
-            let drives = drives_along(&c, &run, &catalogue, &Limits::default()).unwrap();
+            // the drives do not enter the dynamics: the same run, the model recompiled with them
+            let drives = drives_along(&ChainModel::compile(&c), &run, &catalogue, &Limits::default()).unwrap();
             assert_eq!(drives.len(), c.dof(), "{path}");
             for (d, m) in drives.iter().zip(&run.modules) {
                 let (size, inverse) = (d.duty.rms_torque_nm, scale * m.summary.rms_force);

@@ -52,14 +52,15 @@ pub fn run(o: &Args) -> anyhow::Result<()> {
     let at = |e: &dyn std::fmt::Display| UserError(format!("{}: {e}", o.model.display()));
     let (text, shortfalls) = match model {
         Model::Chain(chain) => {
+            let compiled = ChainModel::compile(&chain); // one model for the task and the sizing
             let run = match o.task.as_deref() {
                 Some(path) => {
                     let task = modyn::input::task::load(path, &chain)?;
-                    Some(inverse(&ChainModel::compile(&chain), &task, DEFAULT_SAMPLE_DT_S)?)
+                    Some(inverse(&compiled, &task, DEFAULT_SAMPLE_DT_S)?)
                 }
                 None => None,
             };
-            let sizing = size_chain(&chain, run.as_ref(), &cat, &limits).map_err(|e| UserError(e.to_string()))?;
+            let sizing = size_chain(&compiled, run.as_ref(), &cat, &limits).map_err(|e| UserError(e.to_string()))?;
             let text = match o.format {
                 TextOrJson::Text => chain_text(&chain, &sizing),
                 TextOrJson::Json => modyn::report::table::json_text(&chain_json(&chain, &sizing)),

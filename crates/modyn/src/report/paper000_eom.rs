@@ -2,8 +2,9 @@
 //! term, as the Markdown that docs/errata.md carries (`tests/errata_generated.rs` keeps the two
 //! identical).
 //!
-//! The paper's formulas are transcribed once, in its own symbols, in [`crate::papers::seed000`]; every
-//! finding is computed: Lagrange's equation (the paper's eq 1) applied to the paper's eq 17 by
+//! The paper's formulas are transcribed once, in its own symbols, in [`crate::papers::seed000`],
+//! which also computes every finding ([`crate::papers::seed000::eom_checks`]); this file only
+//! writes them: Lagrange's equation (the paper's eq 1) applied to the paper's eq 17 by
 //! the symbolic layer, compared with eq 23 key by key ([`crate::symbolic::compare`]),
 //! eq 19 against eq 17, the dimension of every printed term, and the kinetic energy of
 //! `models/trttr-demining.toml` against eq 17.
@@ -11,9 +12,9 @@
 use std::fmt::Write;
 
 use crate::model::{Chain, JointKind};
-use crate::papers::seed000::{COORDINATES, paper};
-use crate::symbolic::compare::{TermComparison, Unit, Verdict, compare, markdown_coefficient, markdown_key, unit_note};
-use crate::symbolic::{Expr, SymbolicError, Symbols, Var, derive_chain, lagrange};
+use crate::papers::seed000::{COORDINATES, eom_checks};
+use crate::symbolic::compare::{TermComparison, Unit, Verdict, markdown_coefficient, markdown_key, unit_note};
+use crate::symbolic::{SymbolicError, Symbols};
 
 fn verdict_text(v: Verdict, derived: &str, printed: &str) -> String {
     match v {
@@ -57,26 +58,12 @@ fn table(
     }
 }
 
-/// The model's parameters that are the paper's symbols, for `models/trttr-demining.toml` (its
-/// header explains the correspondence; modules 4 and 5 have no counterpart, E000-3).
-const MODEL_TO_PAPER: [(&str, &str); 8] = [
-    ("m_v1", "m1"),
-    ("m_q1", "m2"),
-    ("m_v2", "m3"),
-    ("m_v3", "m4"),
-    ("m_q2", "m5"),
-    ("I_q1_zz", "J2"),
-    ("I_v2_zz", "J3"),
-    ("l_v2_y", "l3"),
-];
-
 /// The Markdown comparison of the TRTTR chain `chain` (the shipped `trttr-demining`) with eqs 17,
 /// 19 and 23.
 pub fn comparison_markdown(chain: &Chain) -> Result<String, SymbolicError> {
-    let paper = paper();
-    let s = &paper.symbols;
+    let checks = eom_checks(chain)?;
+    let s = &checks.paper.symbols;
     let n = COORDINATES.len();
-    let derived = lagrange(&paper.eq17, n);
     let energy = Unit::new(1, 2, -2);
     let force = |k: usize| if COORDINATES[k].1 == JointKind::Rotation { energy } else { Unit::new(1, 1, -2) };
     let mut out = String::new();
@@ -93,7 +80,7 @@ pub fn comparison_markdown(chain: &Chain) -> Result<String, SymbolicError> {
 
     out.push_str("**Eq 23 against Lagrange's equation (eq 1) applied to the paper's own eq 17** (terms that agree are not listed):\n\n");
     let rows: Vec<(String, Vec<TermComparison>, Unit)> = (0..n)
-        .map(|k| (format!("{} (row {})", COORDINATES[k].0, k + 1), compare(&derived[k], &paper.eq23[k]), force(k)))
+        .map(|k| (format!("{} (row {})", COORDINATES[k].0, k + 1), checks.eq23_vs_lagrange[k].clone(), force(k)))
         .collect();
     table(&mut out, &rows, s, ("Lagrange on eq 17", "eq 23"), false);
     let agree: usize = rows.iter().map(|r| r.1.iter().filter(|t| t.verdict == Verdict::Agrees).count()).sum();
@@ -103,26 +90,9 @@ pub fn comparison_markdown(chain: &Chain) -> Result<String, SymbolicError> {
     out.push_str(
         "**Eq 19 (the c_ij printed after eq 17) against eq 17** (energy terms; agreeing ones not listed):\n\n",
     );
-    let rows = vec![("E_c".to_string(), compare(&paper.eq17, &paper.eq19), energy)];
+    let rows = vec![("E_c".to_string(), checks.eq19_vs_eq17, energy)];
     table(&mut out, &rows, s, ("eq 17", "eq 19"), false);
 
-    // the model's kinetic energy in the paper's symbols where they exist
-    let eq = derive_chain(chain)?;
-    let mut symbols = s.clone();
-    let mut map: Vec<usize> = Vec::new();
-    for p in &eq.symbols.params {
-        let paper_name = MODEL_TO_PAPER.iter().find(|(m, _)| *m == p.name).map(|(_, q)| *q);
-        match paper_name.and_then(|q| symbols.param(q)) {
-            Some(k) => map.push(k),
-            None => {
-                symbols.params.push(p.clone());
-                map.push(symbols.params.len() - 1);
-            }
-        }
-    }
-    let model_t = eq
-        .kinetic_energy
-        .compose(|v| (v.kind == crate::symbolic::VarKind::Param).then(|| Expr::var(Var::param(map[v.index as usize]))));
     let _ = writeln!(
         out,
         "\n**The kinetic energy of `models/{}.toml` (modyn, from the model file) against eq 17.** The model's \
@@ -134,23 +104,7 @@ pub fn comparison_markdown(chain: &Chain) -> Result<String, SymbolicError> {
          reproduces eqs 12-16, where module 4 turns with module 5's q2 (E000-3):\n",
         chain.name
     );
-    let rows = vec![("E_c".to_string(), compare(&model_t, &paper.eq17), energy)];
-    table(&mut out, &rows, &symbols, ("modyn (model)", "eq 17"), true);
+    let rows = vec![("E_c".to_string(), checks.model_vs_eq17, energy)];
+    table(&mut out, &rows, &checks.model_symbols, ("modyn (model)", "eq 17"), true);
     Ok(out)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn eq_19_with_eq_17s_c55_is_eq_17() {
-        // the two transcriptions differ exactly in c55's m5 l5^5
-        let p = paper();
-        let diff = compare(&p.eq17, &p.eq19);
-        let differing: Vec<_> = diff.iter().filter(|t| t.verdict != Verdict::Agrees).collect();
-        assert_eq!(differing.len(), 1);
-        let qd2 = crate::symbolic::Monomial::var(Var::qd(4)); // q2, the fifth coordinate
-        assert_eq!(differing[0].key, qd2.mul(&qd2));
-    }
 }

@@ -11,13 +11,12 @@ use super::vehicle::ReportError;
 use crate::input::SourceFile;
 use crate::input::builtin::TASKS;
 use crate::math::units::rad_s_to_rpm;
-use crate::model::drive::Drive;
-use crate::model::{Chain, ChainModel, ChainState};
+use crate::model::{Chain, ChainModel};
 use crate::motion::inverse::{InverseRun, inverse};
 use crate::papers::seed000::table1 as paper000;
 use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
 use crate::sizing::catalogue::{Catalogue, Motor, consistency_warnings};
-use crate::sizing::chain::{ChainSizing, DriveDuty, SizingError, guide_friction_n, motion_sign, size_chain};
+use crate::sizing::chain::{ChainSizing, DriveDuty, SizingError, screw_axial_force_along, size_chain};
 use crate::sizing::selection::{Candidate, Limits, Requirements, Selection, select};
 use crate::sizing::wheel_motor::WheelMotorSizing;
 
@@ -253,10 +252,10 @@ pub fn section(dir: &Path, chain: &Chain, catalogue: &Catalogue) -> Result<Strin
         .find(|(_, model, _)| *model == "trttr-demining.toml")
         .ok_or_else(|| ReportError::Task("no shipped task for trttr-demining".into()))?;
     let task = crate::input::task::parse(&SourceFile::from_text(*path, *text), chain)?;
-    let run = inverse(&ChainModel::compile(chain), &task, DEFAULT_SAMPLE_DT_S)
-        .map_err(|e| ReportError::Task(e.to_string()))?;
+    let model = ChainModel::compile(chain);
+    let run = inverse(&model, &task, DEFAULT_SAMPLE_DT_S).map_err(|e| ReportError::Task(e.to_string()))?;
     let limits = Limits::default();
-    let sizing = size_chain(chain, Some(&run), catalogue, &limits).map_err(sizing_err)?;
+    let sizing = size_chain(&model, Some(&run), catalogue, &limits).map_err(sizing_err)?;
     let Some((p, sel)) = &sizing.at_point else {
         return Err(ReportError::Task("the model has no ball screw or no [operating_point]".into()));
     };
@@ -379,22 +378,10 @@ fn smaller_motor(catalogue: &Catalogue, paper_sel: &Selection, limits: &Limits) 
 /// The base screw's axial force along the task: the exact joint force plus the guides' friction,
 /// beside eq 29's F_sb (eq 23's first row with the weights, plus F_f), as a plot.
 fn base_force_figure(dir: &Path, chain: &Chain, run: &InverseRun) -> Result<String, ReportError> {
-    let Some(Drive::BallScrew { guide_friction, .. }) = chain.modules[0].drive else {
+    let Some(exact) = screw_axial_force_along(chain, run, 0) else {
         return Ok(String::new());
     };
-    let friction = guide_friction_n(chain, 0, guide_friction);
-    let base = &run.modules[0];
-    let exact: Vec<f64> =
-        base.force.iter().zip(&base.velocity).map(|(&f, &v)| f + friction * motion_sign(v, f)).collect();
-    let mut state = ChainState::zero(chain.dof());
-    let paper: Vec<f64> = (0..run.t_s.len())
-        .map(|k| {
-            for (i, m) in run.modules.iter().enumerate() {
-                (state.q[i], state.qd[i], state.qdd[i]) = (m.position[k], m.velocity[k], m.acceleration[k]);
-            }
-            crate::papers::seed000::eq23(chain, &state)[0] + paper000::INPUTS.guide_friction_n()
-        })
-        .collect();
+    let paper = crate::papers::seed000::eq29_along(chain, run);
     let figure = Figure {
         panels: vec![Panel {
             title: "base screw: axial force along the task, exact model vs eq 29",

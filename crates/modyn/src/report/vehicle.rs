@@ -3,16 +3,13 @@
 
 use std::path::{Path, PathBuf};
 
-use nalgebra::SVector;
-
 use super::plot::{Figure, Panel, PlotError, Series, write_figures};
 use super::table::{fmt, markdown};
-use crate::dynamics::vehicle::trailer_position;
 use crate::model::{Vehicle, WheelEnergy};
 use crate::sim::integrator::Tolerances;
 use crate::sim::run::Run;
 use crate::sim::scenario::Scenario;
-use crate::sim::vehicle::{SimError, simulate};
+use crate::sim::vehicle::{SimError, simulate, trailer_path};
 
 /// The run as JSON ([`super::run::run_json`]) with the model and the scenario.
 pub fn run_json(vehicle: &Vehicle, scenario: &Scenario, run: &Run) -> serde_json::Value {
@@ -48,9 +45,8 @@ struct Columns {
 fn columns(v: &Vehicle, run: &Run) -> Columns {
     let e = &run.kinetic_energy_j;
     let e0 = e.first().copied().unwrap_or(0.0);
-    let (x, y, psi, theta) = (run.column("x_m"), run.column("y_m"), run.column("psi_rad"), run.column("theta_rad"));
-    let trailer: Vec<[f64; 2]> =
-        (0..run.len()).map(|k| trailer_position(v, &SVector::from([x[k], y[k], psi[k], theta[k], 0.0, 0.0]))).collect();
+    let (x, y, theta) = (run.column("x_m"), run.column("y_m"), run.column("theta_rad"));
+    let trailer = trailer_path(v, run);
     let degrees = |c: Vec<f64>| c.into_iter().map(f64::to_degrees).collect();
     Columns {
         t: run.t_s.clone(),

@@ -67,6 +67,17 @@ impl Event<STATE_LEN> for SingularityEvent<'_> {
 pub const STATE_COLUMNS: [&str; 7] =
     ["phi_b_rad", "theta_rad", "phi_b_dot_rad_s", "theta_dot_rad_s", "x_m", "y_m", "psi_rad"];
 
+/// The trailer's axle centre at each sample of `run` (eq 5) [m].
+pub fn trailer_path(vehicle: &Vehicle, run: &Run) -> Vec<[f64; 2]> {
+    let (x, y, psi, theta) = (run.column("x_m"), run.column("y_m"), run.column("psi_rad"), run.column("theta_rad"));
+    (0..run.len())
+        .map(|k| {
+            let q = SVector::from([x[k], y[k], psi[k], theta[k], 0.0, 0.0]);
+            crate::dynamics::vehicle::trailer_position(vehicle, &q)
+        })
+        .collect()
+}
+
 /// Appends the sample of state `y` at `t`: its columns, ½ η̇ᵀ M̄ η̇ and the work.
 fn record(run: &mut Run, vehicle: &Vehicle, t: f64, y: &SVector<f64, STATE_LEN>) {
     let eta_dot = Vector2::new(y[2], y[3]);

@@ -142,12 +142,12 @@ pub struct ScrewAtState {
 }
 
 /// Table 1's quantities for the ball-screw module `i` at `state`.
-pub fn screw_at_state(chain: &Chain, i: usize, state: &ChainState) -> Result<ScrewAtState, SizingError> {
+pub fn screw_at_state(model: &ChainModel, i: usize, state: &ChainState) -> Result<ScrewAtState, SizingError> {
+    let chain = model.chain();
     let module = &chain.modules[i];
     let (screw, mu) = screw_of(chain, i)?.ok_or_else(|| SizingError::NoDrive(module.name.clone()))?;
-    let model = ChainModel::compile(chain);
-    let mut ws = Workspace::new(&model);
-    let tau = rnea(&model, &mut ws, &state.q, &state.qd, &state.qdd)[i];
+    let mut ws = Workspace::new(model);
+    let tau = rnea(model, &mut ws, &state.q, &state.qd, &state.qdd)[i];
     let friction = guide_friction_n(chain, i, mu);
     let axial = tau + friction * motion_sign(state.qd[i], tau);
     let omega = screw.screw_speed_rad_s(state.qd[i]).abs();
@@ -216,11 +216,12 @@ pub struct DriveDuty<'c> {
 
 /// Sizes every module with a drive along an inverse-dynamics run of `chain`.
 pub fn drives_along<'c>(
-    chain: &Chain,
+    model: &ChainModel,
     run: &InverseRun,
     catalogue: &'c Catalogue,
     limits: &Limits,
 ) -> Result<Vec<DriveDuty<'c>>, SizingError> {
+    let chain = model.chain();
     let mut out = Vec::new();
     for (i, m) in chain.modules.iter().enumerate() {
         let Some(drive) = m.drive else { continue };
@@ -255,7 +256,7 @@ pub fn drives_along<'c>(
             .collect();
         let reflected = match &screw {
             Some((s, _)) => screw_inertia(s, carried_mass_kg(chain, i)),
-            None => transmission.reflected_inertia_kg_m2(largest_diagonal_mass(chain, run, i)),
+            None => transmission.reflected_inertia_kg_m2(largest_diagonal_mass(model, run, i)),
         };
         let err_duty = |source| SizingError::Duty { module: m.name.clone(), source };
         let cycle = MotorCycle::at_nodes(samples, nodes, reflected, 0.0).map_err(err_duty)?;
@@ -280,6 +281,18 @@ pub fn drives_along<'c>(
         });
     }
     Ok(out)
+}
+
+/// A ball-screw module's axial force along `run`: the joint force plus the guides' friction
+/// against the motion, τ_i + F_f sign(v̇_i) (eq 30's F_f) [N]; None if module `i` has no ball
+/// screw.
+pub fn screw_axial_force_along(chain: &Chain, run: &InverseRun, i: usize) -> Option<Vec<f64>> {
+    let Some(Drive::BallScrew { guide_friction, .. }) = chain.modules[i].drive else {
+        return None;
+    };
+    let friction = guide_friction_n(chain, i, guide_friction);
+    let m = &run.modules[i];
+    Some(m.force.iter().zip(&m.velocity).map(|(&f, &v)| f + friction * motion_sign(v, f)).collect())
 }
 
 /// Everything `modyn size` computes for a chain.
@@ -324,43 +337,44 @@ impl ChainSizing<'_> {
 /// use modyn::sizing::{chain::size_chain, selection::Limits};
 /// let arm = modyn::input::builtin::trttr_demining();
 /// let catalogue = modyn::input::builtin::catalogue();
-/// let sizing = size_chain(&arm, None, &catalogue, &Limits::default()).unwrap();
+/// let model = modyn::model::ChainModel::compile(&arm);
+/// let sizing = size_chain(&model, None, &catalogue, &Limits::default()).unwrap();
 /// let (table1, motor) = sizing.at_point.expect("a ball screw and an operating point");
 /// assert!(table1.driving_moment_nm > 0.0 && motor.best().is_ok());
 /// ```
 pub fn size_chain<'c>(
-    chain: &Chain,
+    model: &ChainModel,
     run: Option<&InverseRun>,
     catalogue: &'c Catalogue,
     limits: &Limits,
 ) -> Result<ChainSizing<'c>, SizingError> {
+    let chain = model.chain();
     let screw_module = chain.modules.iter().position(|m| m.drive.is_some_and(|d| d.name() == "ball-screw"));
     let at_point = match (screw_module, &chain.operating_point) {
         (Some(i), Some(state)) => {
-            let point = screw_at_state(chain, i, state)?;
+            let point = screw_at_state(model, i, state)?;
             let selection = select_at_state(catalogue, &point, limits)?;
             Some((point, selection))
         }
         _ => None,
     };
     let along_task = match run {
-        Some(run) => drives_along(chain, run, catalogue, limits)?,
+        Some(run) => drives_along(model, run, catalogue, limits)?,
         None => Vec::new(),
     };
     Ok(ChainSizing { at_point, along_task })
 }
 
 /// max over the run's samples of M_ii(q) [kg·m² | kg].
-fn largest_diagonal_mass(chain: &Chain, run: &InverseRun, i: usize) -> f64 {
-    let model = ChainModel::compile(chain);
-    let mut ws = Workspace::new(&model);
-    let mut q = vec![0.0; chain.dof()];
+fn largest_diagonal_mass(model: &ChainModel, run: &InverseRun, i: usize) -> f64 {
+    let mut ws = Workspace::new(model);
+    let mut q = vec![0.0; model.dof()];
     (0..run.t_s.len())
         .map(|s| {
             for (j, m) in run.modules.iter().enumerate() {
                 q[j] = m.position[s];
             }
-            crba(&model, &mut ws, &q)[(i, i)]
+            crba(model, &mut ws, &q)[(i, i)]
         })
         .fold(0.0, f64::max)
 }

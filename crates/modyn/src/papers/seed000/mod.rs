@@ -7,8 +7,10 @@
 //! These are the things being checked, never a source of results: docs/errata.md (E000-1 …
 //! E000-7) says what is wrong with each, and `report::paper000_eom` derives the findings.
 
-use crate::model::{Chain, ChainState, JointKind};
-use crate::symbolic::{Expr, Param, ParamKind, Rational, Symbols, Var, VarKind};
+use crate::dynamics::chain::{Workspace, rnea};
+use crate::model::{Chain, ChainModel, ChainState, JointKind};
+use crate::symbolic::compare::{TermComparison, compare};
+use crate::symbolic::{Expr, Param, ParamKind, Rational, SymbolicError, Symbols, Var, VarKind, derive_chain, lagrange};
 
 pub mod table1;
 
@@ -16,6 +18,7 @@ pub mod table1;
 pub const PAPER_G: f64 = 9.8;
 
 /// The paper's symbols and formulas.
+#[derive(Debug, Clone)]
 pub struct Paper {
     /// m1..m5, J2..J5, l3..l5; coordinates v1, q1, v2, v3, q2 (the order of eq 23's rows).
     pub symbols: Symbols,
@@ -165,9 +168,116 @@ pub fn eq23(chain: &Chain, state: &ChainState) -> [f64; 5] {
     rows
 }
 
+/// One row of the comparison.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// Coordinate name.
+    pub coordinate: String,
+    /// Generalized force of the exact model, RNEA [N | N·m].
+    pub exact: f64,
+    /// The paper's eq 23 (its left-hand side; for v1 plus Σ P_i, i.e. the F1 it implies) [N | N·m].
+    pub paper: f64,
+}
+
+/// The model's parameters that are the paper's symbols, for `models/trttr-demining.toml` (its
+/// header explains the correspondence; modules 4 and 5 have no counterpart, E000-3).
+const MODEL_TO_PAPER: [(&str, &str); 8] = [
+    ("m_v1", "m1"),
+    ("m_q1", "m2"),
+    ("m_v2", "m3"),
+    ("m_v3", "m4"),
+    ("m_q2", "m5"),
+    ("I_q1_zz", "J2"),
+    ("I_v2_zz", "J3"),
+    ("l_v2_y", "l3"),
+];
+
+/// Seed 000's equations of motion checked by the symbolic layer, term by term (what
+/// `report::paper000_eom` writes and docs/errata.md carries).
+#[derive(Debug, Clone)]
+pub struct EomChecks {
+    /// The transcription.
+    pub paper: Paper,
+    /// Each row of eq 23 against Lagrange's equation (eq 1) applied to the paper's own eq 17.
+    pub eq23_vs_lagrange: Vec<Vec<TermComparison>>,
+    /// Eq 19 (the c_ij printed after eq 17) against eq 17.
+    pub eq19_vs_eq17: Vec<TermComparison>,
+    /// The kinetic energy modyn derives from the model file, in the paper's symbols where they
+    /// exist ([`MODEL_TO_PAPER`]), against eq 17.
+    pub model_vs_eq17: Vec<TermComparison>,
+    /// The paper's symbols and the model's others, for printing `model_vs_eq17`.
+    pub model_symbols: Symbols,
+}
+
+/// The checks of [`EomChecks`] for the TRTTR chain `chain` (the shipped `trttr-demining`).
+pub fn eom_checks(chain: &Chain) -> Result<EomChecks, SymbolicError> {
+    let paper = paper();
+    let derived = lagrange(&paper.eq17, COORDINATES.len());
+    let eq23_vs_lagrange = derived.iter().zip(&paper.eq23).map(|(d, p)| compare(d, p)).collect();
+    let eq19_vs_eq17 = compare(&paper.eq17, &paper.eq19);
+    let eq = derive_chain(chain)?;
+    let mut symbols = paper.symbols.clone();
+    let mut map: Vec<usize> = Vec::new();
+    for p in &eq.symbols.params {
+        let paper_name = MODEL_TO_PAPER.iter().find(|(m, _)| *m == p.name).map(|(_, q)| *q);
+        match paper_name.and_then(|q| symbols.param(q)) {
+            Some(k) => map.push(k),
+            None => {
+                symbols.params.push(p.clone());
+                map.push(symbols.params.len() - 1);
+            }
+        }
+    }
+    let model_t =
+        eq.kinetic_energy.compose(|v| (v.kind == VarKind::Param).then(|| Expr::var(Var::param(map[v.index as usize]))));
+    let model_vs_eq17 = compare(&model_t, &paper.eq17);
+    Ok(EomChecks { paper, eq23_vs_lagrange, eq19_vs_eq17, model_vs_eq17, model_symbols: symbols })
+}
+
+/// Eq 29's axial force F_sb along an inverse-dynamics run, as printed: eq 23's first row with
+/// the weights (eq 22) plus Table 1's guide friction F_f [N].
+pub fn eq29_along(chain: &Chain, run: &crate::motion::inverse::InverseRun) -> Vec<f64> {
+    let mut state = ChainState::zero(chain.dof());
+    (0..run.t_s.len())
+        .map(|k| {
+            for (i, m) in run.modules.iter().enumerate() {
+                (state.q[i], state.qd[i], state.qdd[i]) = (m.position[k], m.velocity[k], m.acceleration[k]);
+            }
+            eq23(chain, &state)[0] + table1::INPUTS.guide_friction_n()
+        })
+        .collect()
+}
+
+/// The exact model's generalized forces (RNEA) beside eq 23's, at `point`.
+pub fn beside_exact(model: &ChainModel, point: &ChainState) -> Vec<Row> {
+    let chain = model.chain();
+    assert_eq!(chain.dof(), 5, "the TRTTR comparison needs the five-module chain");
+    assert_eq!(point.q.len(), 5, "a state of the five-module chain");
+    let mut ws = Workspace::new(model);
+    let tau = rnea(model, &mut ws, &point.q, &point.qd, &point.qdd).clone();
+    let paper = eq23(chain, point);
+    chain
+        .modules
+        .iter()
+        .enumerate()
+        .map(|(i, m)| Row { coordinate: m.name.clone(), exact: tau[i], paper: paper[i] })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn eq_19_with_eq_17s_c55_is_eq_17() {
+        // the two transcriptions differ exactly in c55's m5 l5^5
+        let diff = eom_checks(&crate::input::builtin::trttr_demining()).unwrap().eq19_vs_eq17;
+        let differing: Vec<_> =
+            diff.iter().filter(|t| t.verdict != crate::symbolic::compare::Verdict::Agrees).collect();
+        assert_eq!(differing.len(), 1);
+        let qd2 = crate::symbolic::Monomial::var(Var::qd(4)); // q2, the fifth coordinate
+        assert_eq!(differing[0].key, qd2.mul(&qd2));
+    }
 
     /// Eq 23's rows typed in by hand at a state with every rate and acceleration non-zero, against
     /// the evaluation of the transcription (which `report::paper000_eom` checks symbol by symbol
@@ -203,5 +313,35 @@ mod tests {
                 by_hand[k]
             );
         }
+    }
+
+    /// v1 translates the whole arm along the horizontal y0 from a base fixed in the world, so the
+    /// force it needs is Newton's law for the arm as one system: Q1 = d²/dt² Σ m_i y_i (the
+    /// first moment of mass along y0), with no weight in it. That first moment is the potential
+    /// energy of the same chain under a unit "gravity" along −y0, V = Σ m_i y_i, differentiated
+    /// twice along q(t) = q + q̇ t + ½ q̈ t² by central differences: h = 1e-3 s leaves a truncation
+    /// of h² V⁗ / 12 ≈ 2e-6 N and rounding of ε V / h² ≈ 2e-8 N, so 1e-6 relative.
+    #[test]
+    fn exact_q1_has_no_gravity_for_the_horizontal_base_translation() {
+        let c = crate::input::builtin::trttr_demining();
+        let point = c.operating_point.clone().expect("the shipped model has one");
+        let rows = beside_exact(&ChainModel::compile(&c), &point);
+        // gravity acts along z, v1 along y: a static chain needs no force on v1
+        let still = ChainState { q: point.q.clone(), ..ChainState::zero(5) };
+        assert!(beside_exact(&ChainModel::compile(&c), &still)[0].exact.abs() < 1e-12);
+        // and eq 23 still charges it with the weights
+        let weights: f64 = c.modules.iter().map(|m| m.body.mass_kg).sum::<f64>() * PAPER_G;
+        assert!((beside_exact(&ChainModel::compile(&c), &still)[0].paper - weights).abs() < 1e-9);
+        // the exact Q1 is the rate of the arm's momentum along y0
+        let mut along_y = c.clone();
+        along_y.gravity_m_s2 = -nalgebra::Vector3::y();
+        let model = ChainModel::compile(&along_y);
+        let first_moment = |t: f64| {
+            let q: Vec<f64> = (0..5).map(|i| point.q[i] + point.qd[i] * t + 0.5 * point.qdd[i] * t * t).collect();
+            crate::dynamics::chain::potential_energy(&model, &q)
+        };
+        let h = 1e-3;
+        let momentum_rate = (first_moment(h) - 2.0 * first_moment(0.0) + first_moment(-h)) / (h * h);
+        assert!((rows[0].exact - momentum_rate).abs() < 1e-6 * momentum_rate.abs(), "{:?} vs {momentum_rate}", rows[0]);
     }
 }
