@@ -45,6 +45,13 @@ pub enum OutputError {
 }
 
 /// Writes `bytes` to `path` atomically (temporary file + rename), creating parent directories.
+///
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// let path = dir.path().join("sub/out.csv");
+/// modyn::io::write_atomic(&path, b"t_s\n0\n").unwrap(); // creates sub/, then renames into place
+/// assert_eq!(std::fs::read(&path).unwrap(), b"t_s\n0\n");
+/// ```
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
     let io_err = |source| OutputError::Io { path: path.to_path_buf(), source };
     let dir = match path.parent() {

@@ -219,6 +219,16 @@ impl VehicleEom {
 }
 
 /// The equations of motion at pose `q` (φ_t is irrelevant) and independent rates η̇.
+///
+/// ```
+/// use nalgebra::{SVector, Vector2};
+/// let robot = modyn::input::builtin::articulated_inspection();
+/// let mut q = SVector::<f64, 6>::zeros();
+/// q[modyn::dynamics::vehicle::THETA] = 0.2;
+/// let e = modyn::dynamics::vehicle::eom(&robot, &q, &Vector2::new(1.0, 0.0)).unwrap();
+/// let m = e.reduced_mass_matrix;
+/// assert!(m[(0, 0)] > 0.0 && (m[(0, 1)] - m[(1, 0)]).abs() < 1e-15); // M̄ symmetric positive
+/// ```
 pub fn eom(v: &Vehicle, q: &SVector<f64, 6>, eta_dot: &Vector2<f64>) -> Result<VehicleEom, Singular> {
     let jac = constraint_jacobian(v, q)?;
     let jac_rate = constraint_jacobian_rate(v, q, eta_dot)?;

@@ -84,12 +84,24 @@ struct Figure {
 }
 
 /// Reads and validates a catalogue file.
+///
+/// ```
+/// let catalogue = modyn::input::catalogue::load("../../catalogues/motors.toml".as_ref()).unwrap();
+/// assert!(catalogue.motors.len() > 10);
+/// ```
 pub fn load(path: &Path) -> Result<Catalogue, LoadError> {
     let source = SourceFile::load(path)?;
     Ok(parse(&source)?)
 }
 
 /// Validates a catalogue from its text.
+///
+/// ```
+/// use modyn::input::SourceFile;
+/// let text = std::fs::read_to_string("../../catalogues/motors.toml").unwrap();
+/// let catalogue = modyn::input::catalogue::parse(&SourceFile::from_text("motors.toml", text)).unwrap();
+/// assert!(!catalogue.motors.is_empty());
+/// ```
 pub fn parse(source: &SourceFile) -> Result<Catalogue, InputError> {
     let file: CatalogueFile = source.parse()?;
     let entries = file.motor.unwrap_or_default();

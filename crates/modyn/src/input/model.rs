@@ -14,12 +14,27 @@ use crate::model::Model;
 pub struct Warning(pub String);
 
 /// Reads and validates a model file.
+///
+/// ```
+/// use modyn::model::Model;
+/// let (model, warnings) = modyn::input::model::load("../../models/trttr-demining.toml".as_ref()).unwrap();
+/// assert!(warnings.is_empty() && matches!(model, Model::Chain(c) if c.dof() == 5));
+/// let err = modyn::input::model::load("no-such-file.toml".as_ref()).unwrap_err();
+/// assert!(err.to_string().contains("no-such-file.toml"));
+/// ```
 pub fn load(path: &Path) -> Result<(Model, Vec<Warning>), LoadError> {
     let source = SourceFile::load(path)?;
     Ok(parse(&source)?)
 }
 
 /// Validates a model from its text.
+///
+/// ```
+/// use modyn::input::SourceFile;
+/// let text = modyn::input::builtin::ARTICULATED_INSPECTION.replace("mass_kg = 4.5 ", "mass_kg = -4.5 ");
+/// let err = modyn::input::model::parse(&SourceFile::from_text("robot.toml", text)).unwrap_err();
+/// assert_eq!(err.key.as_deref(), Some("base.mass_kg")); // with the line, column and value
+/// ```
 pub fn parse(source: &SourceFile) -> Result<(Model, Vec<Warning>), InputError> {
     #[derive(Deserialize)]
     struct Kind {

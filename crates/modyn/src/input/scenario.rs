@@ -138,12 +138,26 @@ impl SolverFile {
 }
 
 /// Reads a scenario for `vehicle` (the initial θ must be a regular configuration of it).
+///
+/// ```
+/// let robot = modyn::input::builtin::articulated_inspection();
+/// let case2 = modyn::input::scenario::load("../../scenarios/case2.toml".as_ref(), &robot).unwrap();
+/// assert_eq!((case2.name.as_str(), case2.t_end_s), ("case2", 20.0));
+/// ```
 pub fn load(path: &Path, vehicle: &Vehicle) -> Result<Scenario, LoadError> {
     let source = SourceFile::load(path)?;
     Ok(parse(&source, vehicle)?)
 }
 
 /// Validates a scenario from its text.
+///
+/// ```
+/// use modyn::input::SourceFile;
+/// let robot = modyn::input::builtin::articulated_inspection();
+/// let text = std::fs::read_to_string("../../scenarios/case1.toml").unwrap();
+/// let s = modyn::input::scenario::parse(&SourceFile::from_text("case1.toml", text), &robot).unwrap();
+/// assert_eq!(s.name, "case1");
+/// ```
 pub fn parse(source: &SourceFile, vehicle: &Vehicle) -> Result<Scenario, InputError> {
     let file: VehicleScenarioFile = source.parse()?;
     let finite = |key: &str, v: &Spanned<f64>| number(source, key, "number", v);
@@ -242,12 +256,26 @@ struct ChainInputsFile {
 }
 
 /// Reads a chain scenario for `chain`.
+///
+/// ```
+/// let arm = modyn::input::builtin::trttr_demining();
+/// let free = modyn::input::scenario::load_chain("../../scenarios/trttr-free.toml".as_ref(), &arm).unwrap();
+/// assert!(free.t_end_s > 0.0);
+/// ```
 pub fn load_chain(path: &Path, chain: &Chain) -> Result<ChainScenario, LoadError> {
     let source = SourceFile::load(path)?;
     Ok(parse_chain(&source, chain)?)
 }
 
 /// Validates a chain scenario from its text.
+///
+/// ```
+/// use modyn::input::SourceFile;
+/// let arm = modyn::input::builtin::chain("pendulum.toml").unwrap();
+/// let text = "[initial.position]\nq = 0.1\n[solver]\nt_end_s = 1.0\nrtol = 1e-8\natol = 1e-10\n";
+/// let s = modyn::input::scenario::parse_chain(&SourceFile::from_text("swing.toml", text), &arm).unwrap();
+/// assert_eq!(s.position, [0.1]);
+/// ```
 pub fn parse_chain(source: &SourceFile, chain: &Chain) -> Result<ChainScenario, InputError> {
     let file: ChainScenarioFile = source.parse()?;
     let names = chain.coordinate_names();

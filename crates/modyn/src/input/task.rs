@@ -54,6 +54,12 @@ struct MotionFile {
 }
 
 /// Reads a task for `chain`.
+///
+/// ```
+/// let arm = modyn::input::builtin::trttr_demining();
+/// let task = modyn::input::task::load("../../tasks/trttr-demining.toml".as_ref(), &arm).unwrap();
+/// assert_eq!(task.motions.len(), 5);
+/// ```
 pub fn load(path: &Path, chain: &Chain) -> Result<Task, LoadError> {
     let source = SourceFile::load(path)?;
     Ok(parse(&source, chain)?)
@@ -66,6 +72,14 @@ const LAWS: &str = "\"trapezoid\", \"s-curve\", \"quintic\"";
 const END_SLACK: f64 = 1e-12;
 
 /// Validates a task for `chain` from its text.
+///
+/// ```
+/// use modyn::input::SourceFile;
+/// let lift = modyn::input::builtin::chain("lift.toml").unwrap();
+/// let text = "duration_s = 2.0\n[[motions]]\nmodule = \"z\"\nlaw = \"quintic\"\nfrom = 0.0\nto = 0.3\nstart_s = 0.0\nmove_s = 2.0\n";
+/// let task = modyn::input::task::parse(&SourceFile::from_text("up.toml", text), &lift).unwrap();
+/// assert_eq!(task.duration_s, 2.0);
+/// ```
 pub fn parse(source: &SourceFile, chain: &Chain) -> Result<Task, InputError> {
     let file: TaskFile = source.parse()?;
     let names = chain.coordinate_names();

@@ -423,6 +423,16 @@ impl TaskForces {
 
 /// Inverse dynamics of `model` along `task`, sampled every `sample_dt_s` (see the module
 /// documentation for what is computed and how accurately).
+///
+/// ```
+/// use modyn::model::ChainModel;
+/// let arm = modyn::input::builtin::trttr_demining();
+/// let task = modyn::input::task::load("../../tasks/trttr-demining.toml".as_ref(), &arm).unwrap();
+/// let run = modyn::motion::inverse::inverse(&ChainModel::compile(&arm), &task, 0.01).unwrap();
+/// // the drives' work is the change in energy
+/// assert!(run.energy.audit.max_relative_residual < 1e-10);
+/// assert!(run.modules[0].summary.peak_abs_force > 0.0);
+/// ```
 pub fn inverse(model: &ChainModel, task: &Task, sample_dt_s: f64) -> Result<InverseRun, InverseError> {
     let chain = model.chain();
     check_task_fits(chain, task)?;

@@ -114,6 +114,16 @@ pub fn state_columns(chain: &crate::model::Chain) -> Vec<String> {
 }
 
 /// Simulates `scenario` on `model`, sampling every `sample_dt_s` (the scenario's if `None`).
+///
+/// ```
+/// use modyn::input::{SourceFile, builtin};
+/// use modyn::model::ChainModel;
+/// let pendulum = builtin::chain("pendulum.toml").unwrap();
+/// let text = "[initial.position]\nq = 0.2\n[solver]\nt_end_s = 2.0\nrtol = 1e-10\natol = 1e-12\n";
+/// let swing = modyn::input::scenario::parse_chain(&SourceFile::from_text("swing.toml", text), &pendulum).unwrap();
+/// let run = modyn::sim::chain::simulate(&ChainModel::compile(&pendulum), &swing, Some(0.1)).unwrap();
+/// assert!(run.energy_audit.max_relative_residual < 1e-8); // no input: T + V is constant
+/// ```
 pub fn simulate(model: &ChainModel, scenario: &ChainScenario, sample_dt_s: Option<f64>) -> Result<Run, ChainSimError> {
     macro_rules! dispatch {
         ($($n:literal => $s:literal),*) => {

@@ -108,6 +108,14 @@ pub enum SimError {
 }
 
 /// Simulates `scenario` on `vehicle`, sampling every `sample_dt_s` (the scenario's if `None`).
+///
+/// ```
+/// use modyn::input::builtin;
+/// let robot = builtin::articulated_inspection();
+/// let run = modyn::sim::vehicle::simulate(&robot, &builtin::case(2, &robot), Some(1.0)).unwrap();
+/// assert_eq!(run.t_s.last(), Some(&20.0));
+/// assert!(run.energy_audit.max_relative_residual < 1e-6); // E − E(0) − W stays at round-off
+/// ```
 pub fn simulate(vehicle: &Vehicle, scenario: &Scenario, sample_dt_s: Option<f64>) -> Result<Run, SimError> {
     let dt = sample_dt_s.unwrap_or(scenario.sample_dt_s);
     let t_end = scenario.t_end_s;

@@ -374,6 +374,20 @@ pub enum SelectionError {
 }
 
 /// Checks every motor of `catalogue` against `requirements` and ranks those that fit.
+///
+/// ```
+/// use modyn::sizing::selection::{Limits, Requirements, select};
+/// let catalogue = modyn::input::builtin::catalogue();
+/// let need = Requirements {
+///     peak_torque_nm: 1.0,
+///     rms_torque_nm: 0.5,
+///     peak_speed_rad_s: 100.0,
+///     mean_speed_rad_s: None,
+///     load_inertia_kg_m2: None,
+/// };
+/// let choice = select(&catalogue, &need, &Limits::default()).unwrap();
+/// assert!(choice.best().is_ok());
+/// ```
 pub fn select<'c>(
     catalogue: &'c Catalogue,
     requirements: &Requirements,

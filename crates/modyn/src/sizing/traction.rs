@@ -955,6 +955,13 @@ pub struct TractionTable {
 /// The traction figures at one inclination `incline_deg` [deg] (what `modyn traction MODEL
 /// --incline-deg DEG` prints), with the press force of `wall_press` and motor torque
 /// `max_wheel_torque_nm` [N·m] per driven wheel.
+///
+/// ```
+/// use modyn::sizing::traction::TractionInputs;
+/// let robot = modyn::input::builtin::articulated_inspection();
+/// let row = TractionInputs::from_vehicle(&robot).unwrap().row(0.0).unwrap();
+/// assert!(row.min_press_force_per_leg_n.is_some()); // a horizontal pipe is easy
+/// ```
 pub fn traction_row(
     robot: &TractionRobot,
     cond: &TractionConditions,
@@ -999,6 +1006,14 @@ pub const MIN_STEP_DEG: f64 = 0.001;
 
 /// [`traction_row`] at γ = 0°, `step_deg`, 2·`step_deg`, … and 90°, with the steepest
 /// climbable inclination.
+///
+/// ```
+/// use modyn::sizing::traction::TractionInputs;
+/// let robot = modyn::input::builtin::articulated_inspection();
+/// let inputs = TractionInputs::from_vehicle(&robot).unwrap();
+/// let table = inputs.table(15.0).unwrap(); // 0°, 15°, …, 90°
+/// assert_eq!(table.rows.len(), 7);
+/// ```
 pub fn traction_table(
     robot: &TractionRobot,
     cond: &TractionConditions,

@@ -351,6 +351,13 @@ pub const DEFAULT_MAX_TERMS: usize = 200_000;
 
 /// Derives T, V, M, C, g and the Lagrange equations of `chain` in closed form, refusing past
 /// [`DEFAULT_MAX_TERMS`].
+///
+/// ```
+/// let pendulum = modyn::input::builtin::chain("pendulum.toml").unwrap();
+/// let eq = modyn::symbolic::derive_chain(&pendulum).unwrap();
+/// assert_eq!(eq.mass.len(), 1);
+/// assert!(modyn::symbolic::format_equations(&eq, modyn::symbolic::Notation::Text, false).contains("="));
+/// ```
 pub fn derive_chain(chain: &Chain) -> Result<ChainEquations, SymbolicError> {
     derive_chain_within(chain, DEFAULT_MAX_TERMS)
 }
@@ -365,6 +372,12 @@ fn dot_terms(a: &V3, b: &V3) -> f64 {
 /// collection) are added to T's; past `max_terms`, and again if the Christoffel symbols'
 /// estimate 3 n Σ |M_ij| passes it, the derivation stops with [`SymbolicError::TooLarge`]
 /// instead of exhausting memory.
+///
+/// ```
+/// use modyn::symbolic::{SymbolicError, derive_chain_within};
+/// let six = modyn::input::builtin::chain("six-module.toml").unwrap();
+/// assert!(matches!(derive_chain_within(&six, 1000), Err(SymbolicError::TooLarge { .. })));
+/// ```
 pub fn derive_chain_within(chain: &Chain, max_terms: usize) -> Result<ChainEquations, SymbolicError> {
     let too_large = |module: &str, estimated_terms: f64| SymbolicError::TooLarge {
         model: chain.name.clone(),

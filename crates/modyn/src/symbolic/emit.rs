@@ -90,6 +90,13 @@ pub fn sym_of(e: &Expr, values: Option<&[Option<f64>]>) -> Sym {
 
 /// M, C and g of `chain` as the engine's recursions traced ([`super::trace`]); with `numeric`
 /// the model's values are folded in.
+///
+/// ```
+/// use modyn::symbolic::{Language, chain_code, emit};
+/// let arm = modyn::input::builtin::chain("planar-2link.toml").unwrap();
+/// let python = emit(&chain_code(&arm, true).unwrap(), Language::Python).unwrap();
+/// assert!(python.contains("def mass_matrix(q") && python.contains("cos_q2 = math.cos(q[1])"));
+/// ```
 pub fn chain_code(chain: &Chain, numeric: bool) -> Result<EomCode, SymbolicError> {
     let ChainSymbols { symbols, modules, gravity: g } = chain_symbols(chain)?;
     let values = symbols.values();
@@ -522,6 +529,13 @@ fn is_local_name(name: &str) -> bool {
 const RESERVED: [&str; 12] = ["q", "qd", "p", "out", "inv", "math", "M", "C", "G", "double", "const", "struct"];
 
 /// The source text of `mass_matrix`, `coriolis_matrix` and `gravity` for `code` in `lang`.
+///
+/// ```
+/// use modyn::symbolic::{Language, chain_code, emit};
+/// let arm = modyn::input::builtin::chain("pendulum.toml").unwrap();
+/// let c = emit(&chain_code(&arm, false).unwrap(), Language::C).unwrap();
+/// assert!(c.contains("void mass_matrix("));
+/// ```
 pub fn emit(code: &EomCode, lang: Language) -> Result<String, BadName> {
     let s = &code.symbols;
     for p in &s.params {

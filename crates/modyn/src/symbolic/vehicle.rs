@@ -129,6 +129,13 @@ fn map(a: &[Vec<Expr>], f: impl Fn(&Expr) -> Expr) -> Vec<Vec<Expr>> {
 }
 
 /// Derives the reduced M̄ and C̄ of `vehicle` (eq 27) in closed form.
+///
+/// ```
+/// let robot = modyn::input::builtin::articulated_inspection();
+/// let eq = modyn::symbolic::derive_vehicle(&robot).unwrap();
+/// let text = modyn::symbolic::format_vehicle(&eq, modyn::symbolic::Notation::Text, true);
+/// assert!(!text.is_empty());
+/// ```
 pub fn derive_vehicle(vehicle: &Vehicle) -> Result<VehicleEquations, SymbolicError> {
     let mut t = Table(Vec::new());
     let m_b = t.push("m_b", "m_b", ParamKind::Mass, vehicle.base.mass_kg);

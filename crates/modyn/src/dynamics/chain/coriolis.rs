@@ -21,6 +21,18 @@ use crate::model::ChainModel;
 ///   ∂f_i = I_i ∂a_i + ∂v_i ×* I_i v_i + v_i ×* I_i ∂v_i,
 ///   ∂F_{i−1} = ∂f_{i−1} + X ∂F_i,   C_ij = ½ S_iᵀ ∂F_i.
 /// Both derivatives vanish for bodies before j (i < j). Gravity does not depend on q̇.
+///
+/// ```
+/// use modyn::dynamics::chain::{Workspace, bias, coriolis_matrix, gravity};
+/// use modyn::model::ChainModel;
+/// let model = ChainModel::compile(&modyn::samples::serial_chain(3));
+/// let mut ws = Workspace::new(&model);
+/// let (q, qd) = ([0.1, 0.2, 0.3], [1.0, -1.0, 0.5]);
+/// let c_qd = coriolis_matrix(&model, &mut ws, &q, &qd) * nalgebra::DVector::from_column_slice(&qd);
+/// let b = bias(&model, &mut ws, &q, &qd).clone();
+/// let velocity_terms = b - gravity(&model, &mut ws, &q);
+/// assert!((c_qd - velocity_terms).amax() < 1e-12);
+/// ```
 pub fn coriolis_matrix<'w, T: Number>(
     model: &ChainModel<T>,
     ws: &'w mut Workspace<T>,

@@ -12,6 +12,15 @@ use crate::model::ChainModel;
 
 /// The joint-space mass matrix M(q) by the composite-rigid-body algorithm (Featherstone 2008,
 /// ch. 6). Result: `ws.mass` (n × n, symmetric).
+///
+/// ```
+/// use modyn::dynamics::chain::{Workspace, crba};
+/// use modyn::model::ChainModel;
+/// let pendulum = ChainModel::compile(&modyn::input::builtin::chain("pendulum.toml").unwrap());
+/// let mut ws = Workspace::new(&pendulum);
+/// let m = crba(&pendulum, &mut ws, &[0.3]);
+/// assert!(m[(0, 0)] > 0.25); // at least m l² = 1 kg × (0.5 m)²
+/// ```
 pub fn crba<'w, T: Number>(model: &ChainModel<T>, ws: &'w mut Workspace<T>, q: &[T]) -> &'w DMatrix<T> {
     check_len(model, "q", q);
     for i in 0..model.dof() {

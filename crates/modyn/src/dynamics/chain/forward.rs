@@ -21,6 +21,17 @@ pub struct NotPositiveDefinite {
 
 /// Forward dynamics q̈ = M(q)⁻¹ (τ − b(q, q̇)) by CRBA, RNEA and an in-place Cholesky solve.
 /// Result: `ws.qdd`; `ws.mass` holds the Cholesky factor afterwards.
+///
+/// ```
+/// use modyn::dynamics::chain::{Workspace, forward, rnea};
+/// use modyn::model::ChainModel;
+/// let model = ChainModel::compile(&modyn::samples::serial_chain(3));
+/// let mut ws = Workspace::new(&model);
+/// let (q, qd, qdd) = ([0.1, 0.2, 0.3], [0.5, 0.0, -0.5], [1.0, 2.0, 3.0]);
+/// let tau = rnea(&model, &mut ws, &q, &qd, &qdd).clone();
+/// let back = forward(&model, &mut ws, &q, &qd, tau.as_slice()).unwrap();
+/// assert!(back.iter().zip(&qdd).all(|(a, b)| (a - b).abs() < 1e-9));
+/// ```
 pub fn forward<'w>(
     model: &ChainModel<f64>,
     ws: &'w mut Workspace<f64>,

@@ -13,6 +13,16 @@ use crate::model::ChainModel;
 /// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + g(q) by the recursive Newton–Euler algorithm
 /// (Featherstone 2008, ch. 5). `q` [rad | m], `qd`, `qdd` of length n. Result: `ws.tau`.
 /// Panics on length mismatch.
+///
+/// ```
+/// use modyn::dynamics::chain::{Workspace, rnea};
+/// use modyn::model::ChainModel;
+/// let pendulum = ChainModel::compile(&modyn::input::builtin::chain("pendulum.toml").unwrap());
+/// let mut ws = Workspace::new(&pendulum);
+/// // holding the 1 kg bob 0.5 m out, horizontal: τ = m g l
+/// let tau = rnea(&pendulum, &mut ws, &[std::f64::consts::FRAC_PI_2], &[0.0], &[0.0]);
+/// assert!((tau[0].abs() - 1.0 * 9.81 * 0.5).abs() < 1e-12);
+/// ```
 pub fn rnea<'w, T: Number>(
     model: &ChainModel<T>,
     ws: &'w mut Workspace<T>,
@@ -54,6 +64,16 @@ pub fn rnea<'w, T: Number>(
 }
 
 /// g(q) = RNEA(q, 0, 0) [N | N·m]. Result: `ws.tau`.
+///
+/// ```
+/// use modyn::dynamics::chain::{Workspace, gravity, rnea};
+/// use modyn::model::ChainModel;
+/// let model = ChainModel::compile(&modyn::samples::serial_chain(4));
+/// let mut ws = Workspace::new(&model);
+/// let q = [0.1, -0.2, 0.3, 0.4];
+/// let g = gravity(&model, &mut ws, &q).clone();
+/// assert_eq!(&g, rnea(&model, &mut ws, &q, &[0.0; 4], &[0.0; 4])); // τ at rest
+/// ```
 pub fn gravity<'w, T: Number>(model: &ChainModel<T>, ws: &'w mut Workspace<T>, q: &[T]) -> &'w DVector<T> {
     check_len(model, "q", q);
     let n = model.dof();
@@ -76,6 +96,16 @@ pub fn gravity<'w, T: Number>(model: &ChainModel<T>, ws: &'w mut Workspace<T>, q
 }
 
 /// b(q, q̇) = C(q, q̇) q̇ + g(q) = RNEA(q, q̇, 0). Result: `ws.tau`.
+///
+/// ```
+/// use modyn::dynamics::chain::{Workspace, bias, rnea};
+/// use modyn::model::ChainModel;
+/// let model = ChainModel::compile(&modyn::samples::serial_chain(3));
+/// let mut ws = Workspace::new(&model);
+/// let (q, qd) = ([0.1, 0.2, 0.3], [1.0, -1.0, 0.5]);
+/// let b = bias(&model, &mut ws, &q, &qd).clone();
+/// assert_eq!(&b, rnea(&model, &mut ws, &q, &qd, &[0.0; 3])); // C q̇ + g
+/// ```
 pub fn bias<'w, T: Number>(model: &ChainModel<T>, ws: &'w mut Workspace<T>, q: &[T], qd: &[T]) -> &'w DVector<T> {
     let zeros = std::mem::take(&mut ws.zeros);
     rnea(model, ws, q, qd, zeros.as_slice());

@@ -7,7 +7,7 @@
 //! where the generic RNEA executes about 3700 instructions; fusing each product used once into
 //! the sum that consumes it (a·b + c, a·b − c, c − a·b, the product rounded first) leaves 130
 //! instructions. The tape runs each on [`LANES`] samples at once, structure-of-arrays, a loop
-//! the compiler vectorises (with AVX when the CPU has it, checked at run time). This is
+//! the compiler vectorises (with AVX when the CPU has it: `multiversion` dispatches at run time). This is
 //! the design of CasADi's SX virtual machine, applied across samples. It suits the many-sample
 //! jobs: inverse dynamics along a task, sizing, arrangement search.
 //!
@@ -26,6 +26,14 @@ use crate::symbolic::{Var, VarKind};
 
 /// Samples evaluated together: the width of every register.
 pub const LANES: usize = 16;
+
+/// [`InverseTape::execute`], compiled also for AVX (four lanes per instruction instead of SSE2's
+/// two) and dispatched at run time by `multiversion`. Still separate multiplies and adds (Rust
+/// never fuses them), so both copies give the same bits.
+#[multiversion::multiversion(targets("x86_64+avx"))]
+fn execute_dispatched(tape: &mut InverseTape) {
+    tape.execute();
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Op {
@@ -232,24 +240,8 @@ impl InverseTape {
     /// (`tau[k n + i]`: module i, lane k) [N | N·m]. Panics if `tau` has fewer than rows · n
     /// values or rows > [`LANES`].
     pub fn run(&mut self, rows: usize, tau: &mut [f64]) {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx") {
-            // SAFETY: the CPU has AVX (just checked), all `run_avx` requires
-            unsafe { self.run_avx() };
-            self.write(rows, tau);
-            return;
-        }
-        self.execute();
+        execute_dispatched(self);
         self.write(rows, tau);
-    }
-
-    /// [`InverseTape::execute`] compiled for AVX: four lanes per instruction instead of SSE2's
-    /// two. Still separate multiplies and adds (Rust never fuses them), so the results are the
-    /// same bits.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx")]
-    fn run_avx(&mut self) {
-        self.execute();
     }
 
     /// The instructions, on every lane. Each arm reads only the registers its operation uses
