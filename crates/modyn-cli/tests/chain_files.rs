@@ -2,26 +2,17 @@
 //! the rpy convention is URDF's, the benchmark chains equal the performance anchors' tables and
 //! seed 000's model reproduces the paper's eq 7.
 
+mod common;
+
+use common::{modyn, root, stderr};
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use nalgebra::{Isometry3, Matrix3, Point3, Rotation3, Translation3, Unit, Vector3};
 
 use modyn::input::SourceFile;
 use modyn::input::builtin;
 use modyn::model::{Chain, JointKind, Model};
-
-fn manifest() -> &'static Path {
-    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-}
-
-fn modyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_modyn")).args(args).current_dir(manifest()).output().unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 fn load_chain(path: &Path) -> Chain {
     match modyn::input::model::load(path) {
@@ -42,12 +33,12 @@ fn parse_chain(text: &str) -> Chain {
 const DEMINING: &str = "models/trttr-demining.toml";
 
 fn demining_text() -> String {
-    std::fs::read_to_string(manifest().join(DEMINING)).unwrap()
+    std::fs::read_to_string(root().join(DEMINING)).unwrap()
 }
 
 /// The chain models in `models/` (every file there whose kind is "chain").
 fn shipped_chain_files() -> Vec<PathBuf> {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(manifest().join("models"))
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("models"))
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "toml"))
@@ -440,12 +431,12 @@ fn placement_rpy_is_urdfs_rz_ry_rx() {
     assert!((r * Vector3::x() - Vector3::y()).norm() < 1e-15);
     assert!((r * Vector3::z() - Vector3::x()).norm() < 1e-15);
     // no rpy: identity
-    assert_eq!(load_chain(&manifest().join("models/trttr.toml")).modules[1].placement_rotation, Rotation3::identity());
+    assert_eq!(load_chain(&root().join("models/trttr.toml")).modules[1].placement_rotation, Rotation3::identity());
 }
 
 #[test]
 fn axes_are_normalised_and_inertia_products_placed() {
-    let c = load_chain(&manifest().join("models/six-module.toml"));
+    let c = load_chain(&root().join("models/six-module.toml"));
     let boom = &c.modules[3];
     assert_eq!(boom.axis, Vector3::x(), "[2, 0, 0] normalised");
     assert!((c.modules[4].axis - Vector3::new(0.0, 0.6, 0.8)).norm() < 1e-15);
@@ -457,7 +448,7 @@ fn axes_are_normalised_and_inertia_products_placed() {
 
 #[test]
 fn textbook_models_have_their_stated_numbers() {
-    let p = load_chain(&manifest().join("models/planar-2link.toml"));
+    let p = load_chain(&root().join("models/planar-2link.toml"));
     assert_eq!(p.gravity_m_s2, Vector3::new(0.0, -9.81, 0.0));
     let [l1, l2] = [&p.modules[0], &p.modules[1]];
     assert_eq!((l1.body.mass_kg, l2.body.mass_kg), (2.0, 1.5));
@@ -466,7 +457,7 @@ fn textbook_models_have_their_stated_numbers() {
     assert!((l1.body.inertia_kg_m2[(2, 2)] - 2.0 * 1.0 / 12.0).abs() < 1e-16);
     assert!((l2.body.inertia_kg_m2[(2, 2)] - 1.5 * 0.8 * 0.8 / 12.0).abs() < 1e-16);
     assert!(p.modules.iter().all(|m| m.kind == JointKind::Rotation && m.axis == Vector3::z()));
-    let q = load_chain(&manifest().join("models/pendulum.toml"));
+    let q = load_chain(&root().join("models/pendulum.toml"));
     assert_eq!((q.dof(), q.modules[0].body.mass_kg, q.modules[0].body.com_m.norm()), (1, 1.0, 0.5));
     assert!(q.modules[0].body.inertia_kg_m2.max() <= 1e-6);
 }
@@ -475,14 +466,14 @@ fn textbook_models_have_their_stated_numbers() {
 /// anchors are outside the repository (read-only, absent in CI): skipped silently without them.
 #[test]
 fn benchmark_chains_equal_the_performance_anchors_tables() {
-    let dir = manifest().join("../shared/bench/anchors/models");
+    let dir = root().join("../shared/bench/anchors/models");
     let Ok(entries) = std::fs::read_dir(&dir) else { return };
     let mut tables: Vec<PathBuf> =
         entries.map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|e| e == "txt")).collect();
     tables.sort();
     for table in &tables {
         let name = table.file_stem().unwrap().to_string_lossy().into_owned();
-        let c = load_chain(&manifest().join(format!("models/{name}.toml")));
+        let c = load_chain(&root().join(format!("models/{name}.toml")));
         assert_eq!(c.name, name);
         assert_eq!(c.gravity_m_s2, Vector3::new(0.0, 0.0, -9.81), "{name}");
         let text = std::fs::read_to_string(table).unwrap();

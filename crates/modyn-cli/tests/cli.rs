@@ -1,30 +1,15 @@
 //! The `modyn` command end to end: exit codes, messages, output formats.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn modyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_modyn"))
-        .args(args)
-        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-        .output()
-        .unwrap()
-}
+use common::{modyn, text, write};
 
-fn text(o: &Output) -> (String, String) {
-    (String::from_utf8_lossy(&o.stdout).into_owned(), String::from_utf8_lossy(&o.stderr).into_owned())
-}
+use std::path::Path;
 
 const MODEL: &str = "models/articulated-inspection.toml";
 
 fn shipped_model() -> String {
     std::fs::read_to_string(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../..")).join(MODEL)).unwrap()
-}
-
-fn write(dir: &Path, name: &str, content: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, content).unwrap();
-    p
 }
 
 /// Fix 6: the shipped model gives no warning (the paper's I_w is the wheel plus its drive's

@@ -2,8 +2,11 @@
 //! forms for a lift and a pendulum, the energy balance on every shipped task, the accuracy of
 //! the totals, clear errors for bad task files, and the command end to end.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
+
+use common::{modyn, rel, root, text};
+
+use std::path::PathBuf;
 
 use modyn::dynamics::chain::{Workspace, rnea};
 use modyn::input::SourceFile;
@@ -16,10 +19,6 @@ use modyn::sim::sampling::SamplingError;
 
 const G: f64 = 9.81;
 
-fn manifest() -> &'static Path {
-    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-}
-
 fn chain(file: &str) -> Chain {
     builtin::chain(file).unwrap_or_else(|| panic!("no shipped chain {file}"))
 }
@@ -29,11 +28,7 @@ fn task_for(chain: &Chain, text: &str) -> Task {
 }
 
 fn shipped_task(path: &str, chain: &Chain) -> Task {
-    modyn::input::task::load(&manifest().join(path), chain).unwrap_or_else(|e| panic!("{e}"))
-}
-
-fn rel(a: f64, b: f64) -> f64 {
-    (a - b).abs() / b.abs()
+    modyn::input::task::load(&root().join(path), chain).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// A one-module lift of `models/lift.toml` with a trapezoid.
@@ -341,7 +336,7 @@ fn bad_spacing_and_a_task_for_another_chain_are_refused() {
 #[test]
 fn bad_task_files_are_refused_clearly() {
     let c = chain("trttr-demining.toml");
-    let good = std::fs::read_to_string(manifest().join("tasks/trttr-demining.toml")).unwrap();
+    let good = std::fs::read_to_string(root().join("tasks/trttr-demining.toml")).unwrap();
     let v1 = "module = \"v1\"";
     let cases: &[(&str, String, &[&str])] = &[
         (
@@ -448,14 +443,6 @@ fn bad_task_files_are_refused_clearly() {
 // ---------------------------------------------------------------------------------------------
 // The command.
 
-fn modyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_modyn")).args(args).current_dir(manifest()).output().unwrap()
-}
-
-fn text(o: &Output) -> (String, String) {
-    (String::from_utf8_lossy(&o.stdout).into_owned(), String::from_utf8_lossy(&o.stderr).into_owned())
-}
-
 const DEMINING: [&str; 4] = ["inverse", "models/trttr-demining.toml", "--task", "tasks/trttr-demining.toml"];
 
 #[test]
@@ -542,7 +529,7 @@ fn inverse_out_writes_csv_json_and_plots_and_never_an_input() {
 
     // a task file that happens to sit where an output would go is not overwritten
     let task: PathBuf = dir.path().join("lift.csv");
-    std::fs::copy(manifest().join("tasks/lift.toml"), &task).unwrap();
+    std::fs::copy(root().join("tasks/lift.toml"), &task).unwrap();
     let before = std::fs::read_to_string(&task).unwrap();
     let o = modyn(&["inverse", "models/lift.toml", "--task", task.to_str().unwrap(), "--out", d]);
     assert_eq!(o.status.code(), Some(1));

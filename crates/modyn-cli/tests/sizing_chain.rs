@@ -2,6 +2,10 @@
 //! ball screw at the paper's operating point, and every drive along a task — checked against
 //! the vendor torque formula and against power conservation through lossless transmissions.
 
+mod common;
+
+use common::{modyn, rel};
+
 use std::f64::consts::PI;
 
 use modyn::input::builtin;
@@ -10,10 +14,6 @@ use modyn::model::drive::Drive;
 use modyn::motion::inverse::inverse;
 use modyn::sizing::chain::{drives_along, guide_friction_n, screw_at_state, select_at_state};
 use modyn::sizing::selection::Limits;
-
-fn rel(a: f64, b: f64) -> f64 {
-    (a - b).abs() / b.abs()
-}
 
 /// Rounding of a few dozen operations on O(1-100) values: 1e-12 relative leaves 100× room.
 const TOL: f64 = 1e-12;
@@ -170,14 +170,6 @@ fn the_screw_checks_run_on_the_shipped_model() {
     // the peak motor speed is the task's peak base speed over the lead
     let peak_v = run.modules[0].summary.peak_abs_speed;
     assert!(rel(drives[0].duty.peak_speed_rad_s, peak_v * 2.0 * PI / 0.008) < TOL);
-}
-
-fn modyn(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_modyn"))
-        .args(args)
-        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-        .output()
-        .expect("runs")
 }
 
 #[test]

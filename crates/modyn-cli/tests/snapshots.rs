@@ -5,12 +5,12 @@
 //! Each snapshot is one command: its arguments, exit code, standard output and standard error,
 //! with the run's wall time and the temporary output directory masked.
 
+mod common;
+
+use common::root;
+
 use std::path::Path;
 use std::process::Command;
-
-fn root() -> &'static Path {
-    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-}
 
 /// Runs `modyn args` from the repository root; `out` (a temporary directory) is masked as `<OUT>`.
 fn run(args: &[&str], out: Option<&Path>) -> String {

@@ -7,6 +7,10 @@
 //! writers; that the recursions are the Lagrange equations is checked against the independently
 //! derived closed forms in tests/symbolic_chain.rs (and against AD and Pinocchio elsewhere).
 
+mod common;
+
+use common::tool_available;
+
 use std::path::Path;
 use std::process::Command;
 
@@ -97,16 +101,6 @@ fn compare(what: &str, c: &Chain, printed: &str) {
 /// Whether `tool` runs. A missing tool skips its check with a note, unless the space-separated
 /// list in `MODYN_REQUIRE_TOOLS` names it (`.ci/run` names the ones every Rust build has), so
 /// that a check cannot pass unseen where it was meant to run.
-fn have(tool: &str) -> bool {
-    let found = Command::new(tool).arg("--version").output().is_ok_and(|o| o.status.success());
-    let required = std::env::var("MODYN_REQUIRE_TOOLS").is_ok_and(|list| list.split_whitespace().any(|t| t == tool));
-    assert!(found || !required, "`{tool}` is not on PATH, and MODYN_REQUIRE_TOOLS requires its generated-code check");
-    if !found {
-        eprintln!("note: `{tool}` is not on PATH; skipping its generated-code check");
-    }
-    found
-}
-
 fn run(cmd: &mut Command) -> String {
     let out = cmd.output().unwrap();
     assert!(out.status.success(), "{cmd:?} failed:\n{}", String::from_utf8_lossy(&out.stderr));
@@ -120,7 +114,7 @@ fn list(x: &[f64], open: &str, close: &str) -> String {
 
 #[test]
 fn generated_python_equals_the_numeric_engine() {
-    if !have("python3") {
+    if !tool_available("python3") {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
@@ -148,7 +142,7 @@ fn generated_python_equals_the_numeric_engine() {
 
 #[test]
 fn generated_rust_compiles_and_equals_the_numeric_engine() {
-    if !have("rustc") {
+    if !tool_available("rustc") {
         return;
     }
     // one file, one module per model and variant, one rustc run
@@ -194,7 +188,7 @@ fn generated_rust_compiles_and_equals_the_numeric_engine() {
 
 #[test]
 fn generated_c_compiles_and_equals_the_numeric_engine() {
-    if !have("cc") {
+    if !tool_available("cc") {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
@@ -246,7 +240,7 @@ fn generated_matlab_has_the_three_functions_and_one_based_indices() {
 
 #[test]
 fn generated_matlab_runs_in_octave_and_equals_the_numeric_engine() {
-    if !have("octave-cli") {
+    if !tool_available("octave-cli") {
         return;
     }
     // one directory and one Octave run per parameter mode: both variants' functions share a name

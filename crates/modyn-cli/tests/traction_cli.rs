@@ -1,27 +1,12 @@
 //! `modyn traction` end to end: its numbers are the library's, its tables cover 0…90°, and bad
 //! models and flags are refused clearly with exit code 1.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
+
+use common::{modyn, stderr, stdout, write};
 
 use modyn::input::builtin;
 use modyn::sizing::traction::{TractionRobot, traction_row};
-
-fn modyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_modyn"))
-        .args(args)
-        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-        .output()
-        .unwrap()
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 const MODEL: &str = "models/articulated-inspection.toml";
 
@@ -29,12 +14,6 @@ fn json(args: &[&str]) -> serde_json::Value {
     let o = modyn(args);
     assert!(o.status.success(), "{}", stderr(&o));
     serde_json::from_slice(&o.stdout).unwrap()
-}
-
-fn write(dir: &Path, name: &str, content: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, content).unwrap();
-    p
 }
 
 /// Equal but for serde_json's parser, which without its `float_roundtrip` feature may read a

@@ -31,7 +31,9 @@
 //! world origin (Pinocchio's `computePotentialEnergy`; modyn's `potential_energy`), so the values
 //! are compared as they are, with no offset.
 
-use std::path::Path;
+mod common;
+
+use common::root;
 
 use modyn::dynamics::chain::{
     Workspace, bias, coriolis_matrix, crba, forward, gravity, kinetic_energy, potential_energy, rnea,
@@ -105,18 +107,14 @@ struct Results {
     potential_energy: f64,
 }
 
-fn manifest() -> &'static Path {
-    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-}
-
 fn reference() -> Reference {
-    let path = manifest().join(REFERENCE);
+    let path = root().join(REFERENCE);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 fn load_chain(name: &str) -> Chain {
-    let path = manifest().join("models").join(format!("{name}.toml"));
+    let path = root().join("models").join(format!("{name}.toml"));
     match modyn::input::model::load(&path) {
         Ok((Model::Chain(c), _)) => c,
         Ok((Model::Vehicle(_), _)) => panic!("{} is not a chain", path.display()),

@@ -2,6 +2,9 @@
 //! the numeric Lagrange route at random states, and with the paper's wheel term exactly the
 //! appendix's simulate.m forms.
 
+mod common;
+
+use common::tool_available;
 use modyn::dynamics::vehicle::eom;
 use modyn::input::builtin;
 use modyn::model::{Vehicle, WheelEnergy};
@@ -122,8 +125,7 @@ fn emitted_python_is_in_the_reduced_coordinates() {
         assert!(text.contains(f), "{f}\n{text}");
     }
     assert!(text.contains("q[0] = phi_b [rad], q[1] = theta [rad]"), "{text}");
-    if std::process::Command::new("python3").arg("--version").output().is_err() {
-        eprintln!("note: python3 is not on PATH; not running the generated code");
+    if !tool_available("python3") {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
@@ -185,11 +187,15 @@ fn emitted_rust_c_and_matlab_run_and_equal_the_numeric_route() {
     );
     std::fs::write(dir.path().join("v.rs"), rust).unwrap();
     let exe = dir.path().join("v_rs");
-    match output(
-        std::process::Command::new("rustc").args(["--edition", "2021", "-o"]).arg(&exe).arg(dir.path().join("v.rs")),
-    ) {
-        Some(_) => check("rust", &output(&mut std::process::Command::new(&exe)).unwrap()),
-        None => eprintln!("note: rustc is not on PATH; skipping the generated Rust"),
+    if tool_available("rustc") {
+        let compiled = output(
+            std::process::Command::new("rustc")
+                .args(["--edition", "2021", "-o"])
+                .arg(&exe)
+                .arg(dir.path().join("v.rs")),
+        );
+        assert!(compiled.is_some(), "rustc failed on the generated Rust");
+        check("rust", &output(&mut std::process::Command::new(&exe)).unwrap());
     }
     let (qc, qdc) = (q.replace('[', "{").replace(']', "}"), qd.replace('[', "{").replace(']', "}"));
     let c = format!(
@@ -201,18 +207,16 @@ fn emitted_rust_c_and_matlab_run_and_equal_the_numeric_route() {
     );
     std::fs::write(dir.path().join("v.c"), c).unwrap();
     let exe = dir.path().join("v_c");
-    let cc = std::process::Command::new("cc")
-        .args(["-std=c99", "-Wall", "-Werror", "-o"])
-        .arg(&exe)
-        .arg(dir.path().join("v.c"))
-        .arg("-lm")
-        .output();
-    match cc {
-        Ok(out) => {
-            assert!(out.status.success(), "cc: {}", String::from_utf8_lossy(&out.stderr));
-            check("c (numeric params)", &output(&mut std::process::Command::new(&exe)).unwrap());
-        }
-        Err(_) => eprintln!("note: cc is not on PATH; skipping the generated C"),
+    if tool_available("cc") {
+        let out = std::process::Command::new("cc")
+            .args(["-std=c99", "-Wall", "-Werror", "-o"])
+            .arg(&exe)
+            .arg(dir.path().join("v.c"))
+            .arg("-lm")
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "cc: {}", String::from_utf8_lossy(&out.stderr));
+        check("c (numeric params)", &output(&mut std::process::Command::new(&exe)).unwrap());
     }
     // MATLAB in GNU Octave, with the parameters passed explicitly (the defaults are the model's)
     let matlab = emit(&eq.code(false), Language::Matlab).unwrap();
@@ -225,12 +229,12 @@ fn emitted_rust_c_and_matlab_run_and_equal_the_numeric_route() {
         qm = q.clone() + "'",
         qdm = qd.clone() + "'"
     );
-    match output(
-        std::process::Command::new("octave-cli")
-            .args(["--no-gui", "--quiet", "--norc", "--eval", &driver])
-            .current_dir(dir.path()),
-    ) {
-        Some(printed) => check("matlab (octave, parameters passed)", &printed),
-        None => eprintln!("note: octave-cli is not on PATH; skipping the generated MATLAB"),
+    if tool_available("octave-cli") {
+        let printed = output(
+            std::process::Command::new("octave-cli")
+                .args(["--no-gui", "--quiet", "--norc", "--eval", &driver])
+                .current_dir(dir.path()),
+        );
+        check("matlab (octave, parameters passed)", &printed.expect("octave-cli ran the generated MATLAB"));
     }
 }

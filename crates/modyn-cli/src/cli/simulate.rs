@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use super::CsvOrJson;
 use modyn::model::Model;
-use modyn::report::run::run_csv;
+use modyn::report::run::{run_csv, run_summary};
 use modyn::report::vehicle::{Labelled, run_json, write_plots};
 use modyn::sim::vehicle::simulate;
 
@@ -41,18 +41,7 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
         CsvOrJson::Csv => run_csv(&run),
         CsvOrJson::Json => modyn::report::table::json_text(&run_json(&v, &scenario, &run)),
     };
-    let a = run.energy_audit;
-    let summary = format!(
-        "{}: {} s simulated, {} RHS evaluations, {} steps ({} rejected), {:.3} ms; energy audit max |E − E(0) − W| = {:.3e} J ({:.2e} of max E)",
-        scenario.name,
-        scenario.t_end_s,
-        run.stats.rhs_evaluations,
-        run.stats.accepted_steps,
-        run.stats.rejected_steps,
-        run.wall_time_s * 1e3,
-        a.max_abs_residual_j,
-        a.max_relative_residual
-    );
+    let summary = run_summary(&scenario.name, scenario.t_end_s, &run);
     deliver(out, &scenario.name, format, &text, &summary, &[model_path, scenario_path], |dir| {
         write_plots(dir, &scenario.name, &scenario.name, &[Labelled { label: &v.name, vehicle: &v, run: &run }])
     })
@@ -103,17 +92,7 @@ fn chain(
         CsvOrJson::Csv => run_csv(&run),
         CsvOrJson::Json => modyn::report::table::json_text(&run_json(c, &run)),
     };
-    let summary = format!(
-        "{}: {} s simulated, {} RHS evaluations, {} steps ({} rejected), {:.3} ms; energy audit max |E − E(0) − W| = {:.3e} J ({:.2e} of max E)",
-        scenario.name,
-        scenario.t_end_s,
-        run.stats.rhs_evaluations,
-        run.stats.accepted_steps,
-        run.stats.rejected_steps,
-        run.wall_time_s * 1e3,
-        run.energy_audit.max_abs_residual_j,
-        run.energy_audit.max_relative_residual
-    );
+    let summary = run_summary(&scenario.name, scenario.t_end_s, &run);
     deliver(out, &scenario.name, format, &text, &summary, &[model_path, scenario_path], |dir| {
         write_plots(dir, &scenario.name, c, &run)
     })

@@ -58,3 +58,17 @@ pub fn run_json(run: &Run, extra: Value) -> Value {
     obj.insert("energy_audit".into(), json!(run.energy_audit));
     doc
 }
+
+/// One line on a finished run: span, integrator work, wall time and the energy audit.
+pub fn run_summary(name: &str, t_end_s: f64, run: &Run) -> String {
+    format!(
+        "{name}: {t_end_s} s simulated, {} RHS evaluations, {} steps ({} rejected), {:.3} ms; energy audit max \
+         |E − E(0) − W| = {:.3e} J ({:.2e} of max E)",
+        run.stats.rhs_evaluations,
+        run.stats.accepted_steps,
+        run.stats.rejected_steps,
+        run.wall_time_s * 1e3,
+        run.energy_audit.max_abs_residual_j,
+        run.energy_audit.max_relative_residual
+    )
+}
