@@ -14,13 +14,13 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use modyn::dynamics::chain::tape::InverseTape;
 use modyn::dynamics::chain::{
     Workspace, bias, coriolis_matrix, crba, forward, gravity, kinetic_energy, potential_energy, rnea,
 };
 use modyn::model::{Chain, ChainModel, JointKind, Model};
 use modyn::motion::inverse::{TaskForces, inverse};
 use modyn::samples::SplitMix64;
+use modyn::symbolic::tape::InverseTape;
 
 struct Samples {
     q: Vec<Vec<f64>>,

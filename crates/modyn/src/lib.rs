@@ -1,21 +1,24 @@
 //! modyn: equations of motion, simulation and drive sizing for modular mobile robots.
 //!
 //! ```text
-//!  model file (TOML) ──parse + validate──▶ model::Model (immutable)
+//!  files (TOML) ──input: parse + validate, one InputError──▶ model::{Vehicle, Chain}
+//!                                               │  model::ChainModel::compile (once)
+//!              dynamics::chain      serial chains (seed 000): RNEA, CRBA, forward, Coriolis, energies
+//!              dynamics::vehicle    seed 001: constraints A(q), J(q), M̄, C̄ (eq 27), fast body-speed route
+//!              symbolic             the same equations in closed form; traced code (emit), compiled RNEA (tape)
 //!                                               │
-//!              dynamics::lagrange   M(q), C(q, q̇) from T(q, q̇) by automatic differentiation
-//!              dynamics::constraint nonholonomic reduction M̄ = JᵀMJ, C̄ = JᵀMJ̇ + JᵀCJ
-//!              dynamics::vehicle    seed 001: constraints A(q), J(q), fast body-speed route
-//!              dynamics::chain      serial chains (seed 000): RNEA, CRBA, forward, Coriolis (spatial)
-//!              dynamics::symbolic   the same equations in closed form (trig polynomials, exact rationals)
-//!                                               │
-//!              sim                  Dormand–Prince 5(4) / DOP853, events, inputs, tasks, energy audit
+//!              sim                  one Runge–Kutta over a tableau (Dopri5, Dop853), both simulators: sim::run::Run
+//!              motion               motion laws of a task, inverse dynamics along it
 //!              sizing               ball screw (seed 000), traction and wall press (seed 001),
 //!                                   motor catalogue, transmissions, duty cycles, motor choice
+//!              papers               each paper's printed equations and tables, the thing being checked
 //!                                               │
-//!              report               CSV / JSON / Markdown tables, SVG and PNG plots
-//!              cli                  the `modyn` command (no physics)
+//!              report               text / CSV / JSON / Markdown, SVG and PNG plots (words only)
+//!              io                   atomic files, all-or-nothing output directories
 //! ```
+//!
+//! Every verb of the `modyn` command is: load (`input`) → compile → one library call returning
+//! a result struct → one writer (`report`); `modyn report` calls the same functions.
 //!
 //! Notation and units (SI throughout; files carry units in key names):
 //!

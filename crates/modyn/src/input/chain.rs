@@ -5,8 +5,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::drive::{DriveFile, drive};
-use super::model::Warning;
-use super::source::{InputError, SourceFile};
+use super::source::{InputError, SourceFile, Warning};
 use super::values::{Expect, checked, file_stem, number};
 use crate::model::chain::inertia_problem;
 use crate::model::{Body, Chain, ChainModule, ChainState, JointKind};

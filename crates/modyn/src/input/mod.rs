@@ -17,5 +17,4 @@ mod traction;
 mod values;
 mod vehicle;
 
-pub use model::Warning;
-pub use source::{InputError, LoadError, Location, SourceFile};
+pub use source::{InputError, LoadError, Location, SourceFile, Warning};

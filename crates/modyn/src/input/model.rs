@@ -6,12 +6,8 @@ use std::path::Path;
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::source::{InputError, LoadError, SourceFile};
+use super::source::{InputError, LoadError, SourceFile, Warning};
 use crate::model::Model;
-
-/// Something legal but suspicious in a model file.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Warning(pub String);
 
 /// Reads and validates a model file.
 ///

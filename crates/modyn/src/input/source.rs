@@ -41,6 +41,10 @@ impl fmt::Display for Location {
     }
 }
 
+/// Something legal but suspicious in a model file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Warning(pub String);
+
 /// One clear complaint about an input file: where, which key, what value, what was expected.
 #[derive(Debug, Clone, PartialEq)]
 pub struct InputError {

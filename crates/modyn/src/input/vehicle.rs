@@ -3,8 +3,7 @@
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::model::Warning;
-use super::source::{InputError, SourceFile};
+use super::source::{InputError, SourceFile, Warning};
 use super::traction::{TractionFile, WallPressFile, traction, wall_press};
 use super::values::{Expect, checked, file_stem};
 use crate::model::{Module, Vehicle, WheelEnergy, Wheels};

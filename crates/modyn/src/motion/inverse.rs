@@ -35,11 +35,11 @@
 //!
 //! Allocation: the outputs are sized once; the loop over samples and pieces allocates nothing.
 
-use crate::dynamics::chain::tape::{InverseTape, LANES};
 use crate::dynamics::chain::{Workspace, kinetic_energy, potential_energy, rnea};
 use crate::math::quadrature::{Node, integral, lobatto6, root_mean_square};
 use crate::math::roots::illinois;
 use crate::model::{Chain, ChainModel, JointKind};
+use crate::symbolic::tape::{InverseTape, LANES};
 
 use super::laws::{Task, TaskProfile};
 use crate::sim::run::EnergyAudit;

@@ -1,6 +1,7 @@
 //! Symbolic equations of motion: closed forms of T, V, M(q), C(q, q̇), g(q) and the Lagrange
 //! equations, derived from the same [`Chain`](crate::model::Chain) the numeric engine uses, and
-//! printed as text or LaTeX.
+//! printed as text or LaTeX; and the tracer ([`trace`]) that records the numeric algorithms as
+//! straight-line programs, for emitted code ([`emit`]) and for RNEA compiled per chain ([`tape`]).
 //!
 //! The algebra ([`expr`]) is a small one of trigonometric polynomials — exactly the class of
 //! expressions a chain of translation and rotation modules produces: polynomials in the
@@ -28,6 +29,7 @@ pub mod emit;
 pub mod expr;
 pub mod print;
 pub mod rational;
+pub mod tape;
 pub mod trace;
 pub mod vehicle;
 

@@ -9,8 +9,10 @@
 //! | [`coriolis`] | C(q, q̇) in Christoffel form | ∂b/∂q̇ = 2C through the RNEA recursion |
 //! | [`energy`] | T(q, q̇), V(q) | ½ Σ vᵀ I v, −Σ m g · c |
 //! | [`kinematics`] | link velocities | RNEA's forward pass |
-//! | [`tape`] | τ along many samples | RNEA traced once, run as a register tape |
 //! | [`equations`] | all of the above at one state | (what `modyn eom` prints) |
+//!
+//! RNEA compiled for one chain and run over blocks of samples is
+//! [`crate::symbolic::tape`]: it is built by tracing these algorithms.
 //!
 //! Every algorithm has the shape `(model, workspace, inputs) -> &result in the workspace`: the
 //! [`ChainModel`](crate::model::ChainModel) is compiled once and shared, the [`Workspace`]
@@ -30,7 +32,6 @@ pub mod equations;
 pub mod forward;
 pub mod kinematics;
 pub mod rnea;
-pub mod tape;
 mod workspace;
 
 pub use coriolis::coriolis_matrix;

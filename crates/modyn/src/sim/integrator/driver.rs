@@ -8,24 +8,8 @@ use nalgebra::SVector;
 
 use super::events::accept_step;
 use super::runge_kutta::{RungeKutta, Stages, Tableau};
-use super::step_control::StepControl;
-use super::{DenseOutput, Ending, Event, IntegrationError, OdeSystem, Stats, Tolerances};
-
-/// Mean of (x_i / (atol + rtol max(|a_i|, |b_i|)))²: the square of the root-mean-square error
-/// norm of ode45 and DOPRI5.
-pub(crate) fn mean_square_error<const N: usize>(
-    x: &SVector<f64, N>,
-    a: &SVector<f64, N>,
-    b: &SVector<f64, N>,
-    tol: Tolerances,
-) -> f64 {
-    let mut sum = 0.0;
-    for i in 0..N {
-        let scale = tol.atol + tol.rtol * a[i].abs().max(b[i].abs());
-        sum += (x[i] / scale).powi(2);
-    }
-    sum / N as f64
-}
+use super::step_control::{StepControl, mean_square_error};
+use super::{DenseOutput, Ending, Event, IntegrationError, Integrator, OdeSystem, Stats, Tolerances};
 
 /// Initial step size for a method of the given order (Hairer & Wanner, section II.4, "starting
 /// step size", their HINIT): an explicit Euler step of 1 % of |y0| / |f0| estimates the second
@@ -125,5 +109,25 @@ where
             return Ok((Ending::End { y }, stats));
         }
         h = h_new.min(h_max);
+    }
+}
+
+/// Every [`RungeKutta`] method integrates by [`drive`].
+impl<T: Tableau<K, D>, const K: usize, const D: usize, const N: usize> Integrator<N> for RungeKutta<T, K, D> {
+    fn integrate<S, E, O>(
+        &mut self,
+        system: &mut S,
+        t0: f64,
+        y0: SVector<f64, N>,
+        t_end: f64,
+        event: &E,
+        observer: O,
+    ) -> Result<(Ending<N>, Stats), IntegrationError>
+    where
+        S: OdeSystem<N>,
+        E: Event<N>,
+        O: FnMut(&dyn DenseOutput<N>),
+    {
+        drive(self, system, t0, y0, t_end, event, observer)
     }
 }

@@ -19,7 +19,8 @@ pub mod tableaus;
 #[cfg(test)]
 mod tests;
 
-pub use runge_kutta::{Dop853, Dopri5, RungeKutta};
+pub use runge_kutta::RungeKutta;
+pub use tableaus::{Dop853, Dopri5};
 
 /// dy/dt = f(t, y) for a state of N components.
 pub trait OdeSystem<const N: usize> {

@@ -19,9 +19,8 @@ use std::marker::PhantomData;
 
 use nalgebra::SVector;
 
-use super::driver::{drive, mean_square_error};
-use super::step_control::Control;
-use super::{DenseOutput, Ending, Event, IntegrationError, Integrator, OdeSystem, Stats, Tolerances};
+use super::step_control::{Control, mean_square_error};
+use super::{DenseOutput, OdeSystem, Stats, Tolerances};
 
 /// How a method estimates the local error of a step from its stages.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -92,34 +91,10 @@ pub struct RungeKutta<T, const K: usize, const D: usize> {
     tableau: PhantomData<T>,
 }
 
-/// Dormand–Prince 5(4) ([`super::tableaus::DormandPrince54`]).
-pub type Dopri5 = RungeKutta<super::tableaus::DormandPrince54, 7, 1>;
-/// Dormand–Prince 8(5,3) ([`super::tableaus::DormandPrince853`]).
-pub type Dop853 = RungeKutta<super::tableaus::DormandPrince853, 16, 4>;
-
 impl<T, const K: usize, const D: usize> RungeKutta<T, K, D> {
     /// With default limits: no largest step, ten million steps.
     pub fn new(tolerances: Tolerances) -> Self {
         RungeKutta { tolerances, max_step_s: None, max_steps: 10_000_000, tableau: PhantomData }
-    }
-}
-
-impl<T: Tableau<K, D>, const K: usize, const D: usize, const N: usize> Integrator<N> for RungeKutta<T, K, D> {
-    fn integrate<S, E, O>(
-        &mut self,
-        system: &mut S,
-        t0: f64,
-        y0: SVector<f64, N>,
-        t_end: f64,
-        event: &E,
-        observer: O,
-    ) -> Result<(Ending<N>, Stats), IntegrationError>
-    where
-        S: OdeSystem<N>,
-        E: Event<N>,
-        O: FnMut(&dyn DenseOutput<N>),
-    {
-        drive(self, system, t0, y0, t_end, event, observer)
     }
 }
 

@@ -1,7 +1,25 @@
 //! Hairer's step-size control, shared by the Runge–Kutta methods (Hairer, Nørsett & Wanner,
 //! *Solving ODEs I*, II.4 and IV.2; their codes DOPRI5 and DOP853).
 
-use super::{IntegrationError, Stats};
+use nalgebra::SVector;
+
+use super::{IntegrationError, Stats, Tolerances};
+
+/// Mean of (x_i / (atol + rtol max(|a_i|, |b_i|)))²: the square of the root-mean-square error
+/// norm of ode45 and DOPRI5.
+pub(crate) fn mean_square_error<const N: usize>(
+    x: &SVector<f64, N>,
+    a: &SVector<f64, N>,
+    b: &SVector<f64, N>,
+    tol: Tolerances,
+) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..N {
+        let scale = tol.atol + tol.rtol * a[i].abs().max(b[i].abs());
+        sum += (x[i] / scale).powi(2);
+    }
+    sum / N as f64
+}
 
 /// The constants of a method's controller.
 #[derive(Debug, Clone, Copy, PartialEq)]

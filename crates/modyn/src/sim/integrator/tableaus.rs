@@ -1,7 +1,7 @@
 //! The coefficient tables of the integration methods, as [`Tableau`]s of the generic
 //! [`RungeKutta`](super::RungeKutta).
 
-use super::runge_kutta::{ErrorEstimate, Tableau};
+use super::runge_kutta::{ErrorEstimate, RungeKutta, Tableau};
 use super::step_control::Control;
 
 /// Dormand–Prince 5(4) with its 4th-order continuous extension and the step-size controller of
@@ -10,6 +10,11 @@ use super::step_control::Control;
 /// Seven stages, FSAL: six new evaluations per step.
 #[derive(Debug, Clone, Copy)]
 pub struct DormandPrince54;
+
+/// Dormand–Prince 5(4) ([`DormandPrince54`]).
+pub type Dopri5 = RungeKutta<DormandPrince54, 7, 1>;
+/// Dormand–Prince 8(5,3) ([`DormandPrince853`]).
+pub type Dop853 = RungeKutta<DormandPrince853, 16, 4>;
 
 mod dopri5 {
     // Butcher tableau (Hairer & Wanner, Table II.5.2)

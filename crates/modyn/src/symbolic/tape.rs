@@ -19,10 +19,10 @@
 //! Hand-written: the tape is the traced program itself, and no crate evaluates such a graph
 //! across samples.
 
-use super::{Workspace, rnea};
+use super::trace::{Node, Sym, record};
+use super::{Var, VarKind};
+use crate::dynamics::chain::{Workspace, rnea};
 use crate::model::{Chain, ChainModel};
-use crate::symbolic::trace::{Node, Sym, record};
-use crate::symbolic::{Var, VarKind};
 
 /// Samples evaluated together: the width of every register.
 pub const LANES: usize = 16;
