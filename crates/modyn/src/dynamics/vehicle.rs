@@ -202,8 +202,7 @@ impl VehicleEom {
     /// The first term that is not finite (rates so large that a product of them leaves double
     /// precision), by its symbol.
     pub fn first_non_finite(&self) -> Option<&'static str> {
-        let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
-        [
+        super::first_non_finite(&[
             ("q̇", self.qd.as_slice()),
             ("M", self.mass_matrix.as_slice()),
             ("C", self.coriolis_matrix.as_slice()),
@@ -211,10 +210,7 @@ impl VehicleEom {
             ("J̇", self.constraint_jacobian_rate.as_slice()),
             ("M̄", self.reduced_mass_matrix.as_slice()),
             ("C̄", self.reduced_coriolis_matrix.as_slice()),
-        ]
-        .into_iter()
-        .find(|(_, x)| !finite(x))
-        .map(|(name, _)| name)
+        ])
     }
 }
 

@@ -32,18 +32,14 @@ impl ChainEquations {
     /// The first term that is not finite (values of q̇ so large, 1e200 rad/s, that a product
     /// of them leaves double precision), by its symbol.
     pub fn first_non_finite(&self) -> Option<&'static str> {
-        let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
-        [
+        crate::dynamics::first_non_finite(&[
             ("M", self.mass_matrix.as_slice()),
             ("C", self.coriolis_matrix.as_slice()),
             ("g", self.gravity.as_slice()),
             ("C q̇ + g", self.bias.as_slice()),
             ("τ", self.tau.as_slice()),
             ("T, V", &[self.kinetic_energy_j, self.potential_energy_j]),
-        ]
-        .into_iter()
-        .find(|(_, x)| !finite(x))
-        .map(|(name, _)| name)
+        ])
     }
 }
 
