@@ -176,7 +176,7 @@ pub fn constraint_jacobian_rate(
 }
 
 /// Full and reduced equations of motion at one state, by the Lagrange route.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct VehicleEom {
     /// q [m, m, rad, rad, rad, rad].
     pub q: SVector<f64, 6>,

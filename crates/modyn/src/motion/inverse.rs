@@ -49,7 +49,7 @@ use crate::sim::sampling::{SampleGrid, SamplingError, sample_capacity};
 pub const MIN_PIECES: usize = 200;
 
 /// One module's time series (one value per sample) and totals.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ModuleRun {
     /// The module's name.
     pub name: String,
@@ -68,7 +68,9 @@ pub struct ModuleRun {
     /// The load at the nodes the totals are integrated over: every integral of a function of
     /// (τ, q̇, q̈) along the task — the work, the RMS force, a motor's RMS torque through its
     /// transmission — is Σ weight · f at these nodes, exact for such functions on the task's
-    /// pieces (which are cut where this module's power changes sign).
+    /// pieces (which are cut where this module's power changes sign). Not serialized: the
+    /// totals are, and the nodes are an integration detail.
+    #[serde(skip)]
     pub quadrature: Vec<LoadNode>,
     /// Totals over the task.
     pub summary: ModuleSummary,
@@ -133,7 +135,7 @@ pub struct EnergyBalance {
 }
 
 /// Inverse dynamics of a chain along a task, sampled.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct InverseRun {
     /// Sample spacing [s].
     pub sample_dt_s: f64,
@@ -644,6 +646,21 @@ fn integrate_piece(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The result is a `Serialize` struct, as every verb's is (for JSON and, later, Python):
+    /// its series and totals, not its quadrature nodes.
+    #[test]
+    fn the_run_serializes_with_its_series_and_totals() {
+        let lift = crate::input::builtin::chain("lift.toml").unwrap();
+        let (_, _, text) = crate::input::builtin::TASKS.iter().find(|(p, _, _)| p.ends_with("lift.toml")).unwrap();
+        let task = crate::input::task::parse(&crate::input::SourceFile::from_text("lift.toml", *text), &lift).unwrap();
+        let run = inverse(&ChainModel::compile(&lift), &task, 0.1).unwrap();
+        let v = serde_json::to_value(&run).unwrap();
+        assert_eq!(v["modules"][0]["force"].as_array().unwrap().len(), run.t_s.len());
+        assert_eq!(v["modules"][0]["summary"]["net_work_j"], serde_json::json!(run.modules[0].summary.net_work_j));
+        assert!(v["modules"][0].get("quadrature").is_none());
+        assert!(v["energy"]["max_relative_residual"].is_number());
+    }
 
     #[test]
     fn samples_run_from_zero_to_the_duration() {

@@ -8,7 +8,7 @@ use super::{Workspace, bias, coriolis_matrix, crba, gravity, kinetic_energy, pot
 use crate::model::{ChainModel, ChainState};
 
 /// The terms at one state [SI: kg, kg·m, kg·m² by entry; N | N·m; J].
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ChainEquations {
     /// The state.
     pub state: ChainState,
