@@ -19,7 +19,9 @@ const FREE: &str = "[solver]\nt_end_s = 3.0\nrtol = 1e-12\natol = 1e-14\nmethod 
 fn free_motion_conserves_energy_on_every_shipped_chain() {
     for name in ["trttr.toml", "trttrr.toml", "r6.toml", "planar-2link.toml", "six-module.toml", "trttr-demining.toml"]
     {
-        let c = builtin::chain(name).unwrap();
+        let mut c = builtin::chain(name).unwrap();
+        // free motion for 3 s runs past the demining arm's stroke: the energy balance needs no end stops
+        c.modules.iter_mut().for_each(|m| m.travel = None);
         let mut s = scenario(&c, FREE);
         // start away from rest so that every coordinate moves
         for i in 0..c.dof() {

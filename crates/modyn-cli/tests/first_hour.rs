@@ -108,6 +108,14 @@ fn errors_are_json_under_format_json() {
         assert_eq!(err["value"], "-4.5");
         assert!(err["expected"].as_str().unwrap().contains("positive"), "{err}");
     }
+    // a file that cannot be read, and a usage error, under --format json
+    let o = modyn(&["check", "no-such-model.toml", "--format", "json"]);
+    let err: serde_json::Value = serde_json::from_slice(&o.stderr).unwrap();
+    assert_eq!((err["exit_code"].as_u64(), err["file"].as_str()), (Some(1), Some("no-such-model.toml")), "{err}");
+    let o =
+        modyn(&["simulate", "models/pendulum.toml", "--scenario", "x.toml", "--format", "json", "--sample-dt-s", "x"]);
+    let err: serde_json::Value = serde_json::from_slice(&o.stderr).unwrap();
+    assert!(err["error"].as_str().unwrap().contains("--sample-dt-s"), "{err}");
     // an error that is not about a file's content still is JSON, with the message and the code
     let o = modyn(&["size", DEMINING, "--task", TASK, "--safety-factor", "50", "--format", "json"]);
     let err: serde_json::Value = serde_json::from_slice(&o.stderr).unwrap();
@@ -178,7 +186,7 @@ fn values_beyond_double_precision_are_refused_with_their_key() {
 #[test]
 fn messages_name_the_flag_or_key_the_value_and_what_to_change() {
     for (args, want) in [
-        (&["size", DEMINING, "--safety-factor", "0.5"][..], "--safety-factor 0.5: expected a finite factor >= 1"),
+        (&["size", DEMINING, "--safety-factor", "0.5"][..], "--safety-factor 0.5: expected a factor 1 <= f <= 100"),
         (&["traction", "models/articulated-inspection.toml", "--incline-deg", "-10"], "--incline-deg -10: expected 0"),
         (
             &[
@@ -214,4 +222,62 @@ fn messages_name_the_flag_or_key_the_value_and_what_to_change() {
     let err = text(&modyn(&["check", g.to_str().unwrap()])).1;
     assert!(err.contains("key `gravity_m_s2` = -9.81") && err.contains("expected an array"), "{err}");
     assert!(!err.contains("sequence"), "{err}");
+}
+
+/// Found by the new-user test: a move shorter than the sample spacing is still sized (the screw
+/// checks integrate at the quadrature nodes, not over samples), and a simulated chain that leaves
+/// a module's travel stops with the time and the module.
+#[test]
+fn short_moves_are_sized_and_simulations_keep_the_travel() {
+    let dir = tempfile::tempdir().unwrap();
+    let fast = write(dir.path(), "fast.toml", &shipped(TASK).replacen("move_s = 2.8", "move_s = 0.01", 1));
+    let o = modyn(&["size", DEMINING, "--task", fast.to_str().unwrap()]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(3), "{err}");
+    assert!(out.contains("peak 500000 rpm") && err.contains("screw critical speed"), "{out}\n{err}");
+    // the pendulum released at 11.5°, limited to -10° .. 30°: it swings past -10°
+    let limited = write(
+        dir.path(),
+        "pendulum.toml",
+        &shipped("models/pendulum.toml").replacen(
+            "kind = \"rotation\"",
+            "kind = \"rotation\"\ntravel_deg = [-10.0, 30.0]",
+            1,
+        ),
+    );
+    let scenario = write(
+        dir.path(),
+        "swing.toml",
+        "[initial.position]\nq = 0.2\n[solver]\nt_end_s = 2.0\nrtol = 1e-8\natol = 1e-10\n",
+    );
+    let o = modyn(&["simulate", limited.to_str().unwrap(), "--scenario", scenario.to_str().unwrap()]);
+    let err = text(&o).1;
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("module `q` is at") && err.contains("outside its travel -10° .. 30°"), "{err}");
+}
+
+/// Fix 4, the vehicle's C̄ at θ̇ = 0: exactly 0 in the closed form, rounding residue of 1e-20
+/// once; printed 0 (chopped against M̄ times the largest rate, the size C̄'s entries have).
+#[test]
+fn the_vehicle_coriolis_matrix_at_rest_in_theta_prints_zeros() {
+    let o = modyn(&["eom", "models/articulated-inspection.toml", "--at", "theta=0.17,phi_b_dot=1", "--format", "json"]);
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let cbar: Vec<f64> = doc["reduced_coriolis_matrix"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|r| r.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect::<Vec<_>>())
+        .collect();
+    assert_eq!(cbar, [0.0; 4], "{}", doc["reduced_coriolis_matrix"]);
+    // and where it is not zero, it is printed
+    let o = modyn(&[
+        "eom",
+        "models/articulated-inspection.toml",
+        "--at",
+        "theta=0.17,phi_b_dot=1,theta_dot=0.5",
+        "--format",
+        "json",
+    ]);
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(doc["reduced_coriolis_matrix"][0][1].as_f64().unwrap().abs() > 1e-6, "{}", doc["reduced_coriolis_matrix"]);
 }

@@ -176,7 +176,10 @@ fn bad_requirements_and_limits_are_refused() {
     let nan = Requirements { peak_torque_nm: f64::NAN, ..requirements };
     assert!(matches!(select(&catalogue, &nan, &limits), Err(SelectionError::Requirement { .. })));
     let err = select(&catalogue, &requirements, &Limits { safety_factor: 0.5, ..limits }).unwrap_err();
-    assert_eq!(err.to_string(), "`safety_factor` = 0.5; expected a finite factor >= 1");
+    assert_eq!(
+        err.to_string(),
+        "`safety_factor` = 0.5; expected a factor 1 <= f <= 100 (below 1 accepts a motor weaker than the duty)"
+    );
     let empty = Catalogue { file: "none.toml".into(), motors: Vec::new() };
     assert_eq!(select(&empty, &requirements, &limits).unwrap_err(), SelectionError::EmptyCatalogue);
 }

@@ -53,6 +53,12 @@ pub fn error_json(err: &anyhow::Error) -> Value {
             _ => None,
         })
     });
+    if let Some(modyn::input::LoadError::Read { path, source }) =
+        err.chain().find_map(|e| e.downcast_ref::<modyn::input::LoadError>())
+    {
+        doc["file"] = json!(path.display().to_string());
+        doc["expected"] = json!(format!("a readable file ({source})"));
+    }
     if let Some(i) = input {
         doc["file"] = json!(i.location.file.display().to_string());
         doc["line"] = json!(i.location.line);

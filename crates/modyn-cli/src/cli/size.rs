@@ -47,6 +47,7 @@ pub fn run(o: &Args) -> anyhow::Result<()> {
         max_inertia_ratio: o.max_inertia_ratio.unwrap_or(defaults.max_inertia_ratio),
     };
     if let Err(modyn::sizing::selection::SelectionError::Limit { name, value, expected }) = limits.validate() {
+        let value = modyn::math::units::shortest(value);
         return Err(UserError(format!("--{} {value}: expected {expected}", name.replace('_', "-"))).into());
     }
     let at = |e: &dyn std::fmt::Display| UserError(format!("{}: {e}", o.model.display()));

@@ -84,7 +84,7 @@ fn refused(model_path: &Path, e: TractionError) -> UserError {
     if let TractionError::OutOfRange { field, value, expected } = e
         && let Some((_, flag)) = FLAG_OF_FIELD.iter().find(|(f, _)| *f == field)
     {
-        return UserError(format!("{flag} {value}: expected {expected}"));
+        return UserError(format!("{flag} {}: expected {expected}", modyn::math::units::shortest(value)));
     }
     UserError(format!("{}: {e}", model_path.display()))
 }

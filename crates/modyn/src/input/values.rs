@@ -29,7 +29,7 @@ pub(crate) fn number(source: &SourceFile, key: &str, what: &str, value: &Spanned
     }
     if v != 0.0 && !(MIN_MAGNITUDE..=MAX_MAGNITUDE).contains(&v.abs()) {
         return fail(format!(
-            "expected a {what} of magnitude between {MIN_MAGNITUDE:e} and {MAX_MAGNITUDE:e} (or 0): the quantities \
+            "expected a {what} of magnitude between {MIN_MAGNITUDE:e} and {MAX_MAGNITUDE:e}: the quantities \
              derived from {v:e} would overflow or vanish"
         ));
     }

@@ -60,20 +60,19 @@ impl ChainModule {
     /// motion law is monotone, so a move's positions span from .. to.)
     pub fn travel_problem(&self, lowest: f64, highest: f64) -> Option<String> {
         let shown = |x: f64| match self.kind {
-            JointKind::Rotation => format!("{}°", crate::math::units::shortest(x.to_degrees())),
+            // to a millionth of a degree: 30° stored in radians reads back as 30, not 29.999999999999996
+            JointKind::Rotation => format!("{}°", crate::math::units::shortest((x.to_degrees() * 1e6).round() / 1e6)),
             JointKind::Translation => format!("{} m", crate::math::units::shortest(x)),
         };
         if let Some([lo, hi]) = self.travel
             && (lowest < lo || highest > hi)
         {
-            return Some(format!(
-                "module `{}` moves over {} .. {}, outside its travel {} .. {}",
-                self.name,
-                shown(lowest),
-                shown(highest),
-                shown(lo),
-                shown(hi)
-            ));
+            let span = if lowest == highest {
+                format!("is at {}", shown(lowest))
+            } else {
+                format!("moves over {} .. {}", shown(lowest), shown(highest))
+            };
+            return Some(format!("module `{}` {span}, outside its travel {} .. {}", self.name, shown(lo), shown(hi)));
         }
         if let Some(Drive::BallScrew { vendor, .. }) = &self.drive
             && let Some(length) = vendor.unsupported_length_m.filter(|&l| highest - lowest > l)

@@ -5,10 +5,16 @@
 use nalgebra::{DMatrix, DVector};
 use serde_json::{Value, json};
 
-use super::table::{chop, chop_vec, json_matrix, text_matrix};
+use super::table::{chop, chop_against, chop_vec, json_matrix, text_matrix};
 use crate::dynamics::chain::ChainEquations;
 use crate::dynamics::vehicle::{COORDINATES, REDUCED_COORDINATES, VehicleEom};
 use crate::model::{Chain, Vehicle};
+
+/// C chopped against M's size times the largest rate (the size C's entries have).
+fn chain_coriolis(e: &ChainEquations) -> DMatrix<f64> {
+    let rate = e.state.qd.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    chop_against(&e.coriolis_matrix, e.mass_matrix.amax() * rate)
+}
 
 /// A chain's terms as JSON.
 pub fn chain_json(c: &Chain, e: &ChainEquations) -> Value {
@@ -19,7 +25,7 @@ pub fn chain_json(c: &Chain, e: &ChainEquations) -> Value {
         "coordinate_units": units,
         "q": e.state.q, "q_dot": e.state.qd, "q_ddot": e.state.qdd,
         "mass_matrix": json_matrix(&chop(&e.mass_matrix)),
-        "coriolis_matrix": json_matrix(&chop(&e.coriolis_matrix)),
+        "coriolis_matrix": json_matrix(&chain_coriolis(e)),
         "gravity": chop_vec(e.gravity.as_slice()),
         "bias": chop_vec(e.bias.as_slice()),
         "tau": chop_vec(e.tau.as_slice()),
@@ -43,7 +49,7 @@ pub fn chain_text(c: &Chain, e: &ChainEquations) -> String {
          M [SI]\n{}\nC (Christoffel) [SI]\n{}\ng, C q̇ + g, τ [N | N·m]\n{}\nT = {:.6e} J, V = {:.6e} J\n",
         c.name,
         text_matrix(&chop(&e.mass_matrix), &names, &names),
-        text_matrix(&chop(&e.coriolis_matrix), &names, &names),
+        text_matrix(&chain_coriolis(e), &names, &names),
         text_matrix(
             &DMatrix::from_columns(&[col(&e.gravity).column(0), col(&e.bias).column(0), col(&e.tau).column(0)]),
             &names,
@@ -56,14 +62,19 @@ pub fn chain_text(c: &Chain, e: &ChainEquations) -> String {
 
 /// The vehicle's matrices, each as a `DMatrix` with its symbol: M, C, J, J̇, M̄, C̄.
 fn vehicle_matrices(e: &VehicleEom) -> [(&'static str, DMatrix<f64>); 6] {
-    let dm = |m: &dyn Fn(usize, usize) -> f64, r: usize, c: usize| chop(&DMatrix::from_fn(r, c, m));
+    // C, J̇ and C̄ against the size their entries have: a mass (or J) times the largest rate
+    let rate = e.qd.amax().max(e.eta_dot.amax());
+    let dm = |m: &dyn Fn(usize, usize) -> f64, r: usize, c: usize, scale: f64| {
+        chop_against(&DMatrix::from_fn(r, c, m), scale)
+    };
+    let (m, j, mbar) = (e.mass_matrix.amax(), e.constraint_jacobian.amax(), e.reduced_mass_matrix.amax());
     [
-        ("M", dm(&|i, j| e.mass_matrix[(i, j)], 6, 6)),
-        ("C", dm(&|i, j| e.coriolis_matrix[(i, j)], 6, 6)),
-        ("J", dm(&|i, j| e.constraint_jacobian[(i, j)], 6, 2)),
-        ("J̇", dm(&|i, j| e.constraint_jacobian_rate[(i, j)], 6, 2)),
-        ("M̄", dm(&|i, j| e.reduced_mass_matrix[(i, j)], 2, 2)),
-        ("C̄", dm(&|i, j| e.reduced_coriolis_matrix[(i, j)], 2, 2)),
+        ("M", dm(&|i, k| e.mass_matrix[(i, k)], 6, 6, 0.0)),
+        ("C", dm(&|i, k| e.coriolis_matrix[(i, k)], 6, 6, m * rate)),
+        ("J", dm(&|i, k| e.constraint_jacobian[(i, k)], 6, 2, 0.0)),
+        ("J̇", dm(&|i, k| e.constraint_jacobian_rate[(i, k)], 6, 2, j * rate)),
+        ("M̄", dm(&|i, k| e.reduced_mass_matrix[(i, k)], 2, 2, 0.0)),
+        ("C̄", dm(&|i, k| e.reduced_coriolis_matrix[(i, k)], 2, 2, mbar * rate)),
     ]
 }
 

@@ -37,7 +37,14 @@ pub const RESIDUE: f64 = 5.684_341_886_080_802e-14;
 
 /// `m` with its rounding residue ([`RESIDUE`] relative to its largest entry) and every −0 set to 0.
 pub fn chop(m: &DMatrix<f64>) -> DMatrix<f64> {
-    let floor = RESIDUE * m.amax();
+    chop_against(m, 0.0)
+}
+
+/// [`chop`] relative to the larger of `m`'s largest entry and `scale`: a matrix whose entries
+/// are all residue (C̄ = 1e-20 where its exact value is 0) against the size its entries have
+/// where they are not (for C, the mass matrix's largest entry times the largest rate).
+pub fn chop_against(m: &DMatrix<f64>, scale: f64) -> DMatrix<f64> {
+    let floor = RESIDUE * m.amax().max(scale.abs());
     if !floor.is_finite() {
         return m.clone(); // an overflow is the caller's to report, not to hide
     }

@@ -59,6 +59,19 @@ pub enum ChainSimError {
         /// Time [s].
         time_s: f64,
     },
+    /// A module left its travel (`travel_m` / `travel_deg`): the simulated arm would pass
+    /// through its end stop, which the model does not have.
+    #[error(
+        "at t = {} s {problem}; the model has no end stops, so the motion past them is not simulated: \
+         change the scenario's inputs or the module's travel",
+        crate::math::units::shortest(*time_s)
+    )]
+    OutOfTravel {
+        /// First sample outside [s].
+        time_s: f64,
+        /// Which module, where (`ChainModule::travel_problem`).
+        problem: String,
+    },
 }
 
 /// The ODE y = [q, q̇, W] (length S = 2n + 1).
@@ -197,6 +210,15 @@ fn run<const S: usize>(
         record(&mut out, scenario.t_end_s, &y);
     }
     out.wall_time_s = started.elapsed().as_secs_f64();
+    // the travel, checked at the samples (the dense output between them is not searched)
+    for (i, module) in model.chain().modules.iter().enumerate().filter(|(_, m)| m.travel.is_some()) {
+        for k in 0..out.len() {
+            let q = out.row(k)[i];
+            if let Some(problem) = module.travel_problem(q, q) {
+                return Err(ChainSimError::OutOfTravel { time_s: out.t_s[k], problem });
+            }
+        }
+    }
     // energy balance: E = T + V changes by the work W
     out.audit();
     Ok(out)

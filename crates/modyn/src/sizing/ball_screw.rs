@@ -577,15 +577,34 @@ pub struct ScrewChecks {
     /// [kg·m²]; None without the length.
     pub screw_inertia_kg_m2: Option<f64>,
     /// Max speed [rpm] ≤ 80 % of the Euler–Bernoulli critical speed.
+    #[serde(serialize_with = "check_or_missing")]
     pub critical_speed: Result<Check, NotChecked>,
     /// Max compressive force [N] ≤ α · Euler buckling load, α = 0.5.
+    #[serde(serialize_with = "check_or_missing")]
     pub buckling: Result<Check, NotChecked>,
     /// d0 · max speed [mm·rpm] ≤ DN limit.
+    #[serde(serialize_with = "check_or_missing")]
     pub dn: Result<Check, NotChecked>,
     /// f_s · max |F| [N] ≤ C_0a.
+    #[serde(serialize_with = "check_or_missing")]
     pub static_load: Result<Check, NotChecked>,
     /// L_h [h] ≥ required life.
+    #[serde(serialize_with = "check_or_missing")]
     pub life: Result<Check, NotChecked>,
+}
+
+/// A check as itself, or one that could not be made as `{"not_checked": [missing fields]}`
+/// (not Rust's `{"Ok": …}` / `{"Err": …}`).
+fn check_or_missing<S: serde::Serializer>(c: &Result<Check, NotChecked>, s: S) -> Result<S::Ok, S::Error> {
+    use serde::Serialize;
+    #[derive(serde::Serialize)]
+    struct Missing<'a> {
+        not_checked: &'a [&'static str],
+    }
+    match c {
+        Ok(check) => check.serialize(s),
+        Err(e) => Missing { not_checked: &e.missing }.serialize(s),
+    }
 }
 
 impl ScrewChecks {

@@ -262,10 +262,9 @@ pub fn drives_along<'c>(
         let cycle = MotorCycle::at_nodes(samples, nodes, reflected, 0.0).map_err(err_duty)?;
         let selection = select_for_cycle(catalogue, &cycle, limits)
             .map_err(|source| SizingError::Selection { module: m.name.clone(), source })?;
-        let efforts: Vec<f64> = r.force.iter().zip(&r.velocity).map(|(&f, &v)| effort(f, v)).collect();
         let checks = match &screw {
             Some((s, _)) => Some(
-                screw_checks(s, run, &efforts, i, carried_mass_kg(chain, i))
+                screw_checks(s, &r.quadrature, effort, carried_mass_kg(chain, i))
                     .map_err(|source| SizingError::Screw { module: m.name.clone(), source })?,
             ),
             None => None,
@@ -379,20 +378,22 @@ fn largest_diagonal_mass(model: &ChainModel, run: &InverseRun, i: usize) -> f64 
         .fold(0.0, f64::max)
 }
 
-/// The vendor checks over the run: each sample interval a segment at its mean force and speed.
+/// The vendor checks over the run: each of the module's quadrature nodes a segment of its
+/// weight's duration at the node's axial force `effort(τ, q̇)` and speed, so that the cubic-mean
+/// load and the revolutions are the task's integrals, exact on its pieces — also for a move
+/// shorter than the sample spacing, which sampled segments would not see.
 fn screw_checks(
     screw: &BallScrew,
-    run: &InverseRun,
-    effort: &[f64],
-    i: usize,
+    nodes: &[crate::motion::inverse::LoadNode],
+    effort: impl Fn(f64, f64) -> f64,
     moved_mass_kg: f64,
 ) -> Result<ScrewChecks, BallScrewError> {
-    let v = &run.modules[i].velocity;
-    let segments: Vec<DutySegment> = (1..run.t_s.len())
-        .map(|s| DutySegment {
-            axial_force_n: 0.5 * (effort[s - 1] + effort[s]),
-            speed_rad_s: screw.screw_speed_rad_s(0.5 * (v[s - 1] + v[s])),
-            duration_s: run.t_s[s] - run.t_s[s - 1],
+    let segments: Vec<DutySegment> = nodes
+        .iter()
+        .map(|n| DutySegment {
+            axial_force_n: effort(n.force, n.speed),
+            speed_rad_s: screw.screw_speed_rad_s(n.speed),
+            duration_s: n.node.weight_s,
         })
         .collect();
     let duty = ScrewDuty {

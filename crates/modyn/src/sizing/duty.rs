@@ -305,7 +305,13 @@ impl MotorCycle {
             dwell_s: self.dwell_s,
             peak_torque_nm,
             rms_torque_nm: root_mean_square(nodes.iter().map(|&(n, torque, _)| (n.weight_s, torque)), cycle_s),
-            peak_speed_rad_s: s.iter().map(|s| s.speed_rad_s.abs()).fold(0.0, f64::max),
+            // the samples' and the nodes' largest: a move shorter than the sample spacing is
+            // seen only by the nodes
+            peak_speed_rad_s: s
+                .iter()
+                .map(|s| s.speed_rad_s.abs())
+                .chain(nodes.iter().map(|&(_, _, speed)| speed.abs()))
+                .fold(0.0, f64::max),
             mean_speed_rad_s: integral(nodes.iter().map(|&(n, _, speed)| (n.weight_s, speed.abs()))) / cycle_s,
             reflected_inertia_kg_m2: self.reflected_inertia_kg_m2,
             rotor_inertia_kg_m2,

@@ -119,6 +119,10 @@ pub struct Limits {
     pub max_inertia_ratio: f64,
 }
 
+/// The largest torque safety factor taken: past it no catalogue motor qualifies anyway, and the
+/// figures it multiplies would only mislead.
+pub const MAX_SAFETY_FACTOR: f64 = 100.0;
+
 impl Default for Limits {
     fn default() -> Self {
         Limits { safety_factor: DEFAULT_SAFETY_FACTOR, max_inertia_ratio: DEFAULT_MAX_INERTIA_RATIO }
@@ -129,11 +133,11 @@ impl Limits {
     /// Refuses a safety factor below 1 or a non-positive inertia ratio (every selection checks
     /// this; a caller may check first to name its own flag).
     pub fn validate(&self) -> Result<(), SelectionError> {
-        if !(self.safety_factor.is_finite() && self.safety_factor >= 1.0) {
+        if !(1.0..=MAX_SAFETY_FACTOR).contains(&self.safety_factor) {
             return Err(SelectionError::Limit {
                 name: "safety_factor",
                 value: self.safety_factor,
-                expected: "a finite factor >= 1",
+                expected: "a factor 1 <= f <= 100 (below 1 accepts a motor weaker than the duty)",
             });
         }
         if !(self.max_inertia_ratio.is_finite() && self.max_inertia_ratio > 0.0) {
@@ -346,7 +350,7 @@ impl<'c> Selection<'c> {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SelectionError {
     /// A requirement out of range.
-    #[error("requirement `{name}` = {value}; expected {expected}")]
+    #[error("requirement `{name}` = {}; expected {expected}", crate::math::units::shortest(*value))]
     Requirement {
         /// Which requirement.
         name: &'static str,
@@ -356,7 +360,7 @@ pub enum SelectionError {
         expected: &'static str,
     },
     /// A limit out of range.
-    #[error("`{name}` = {value}; expected {expected}")]
+    #[error("`{name}` = {}; expected {expected}", crate::math::units::shortest(*value))]
     Limit {
         /// Which limit.
         name: &'static str,

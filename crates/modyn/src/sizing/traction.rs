@@ -59,7 +59,7 @@ pub const STANDARD_GRAVITY_M_S2: f64 = 9.80665;
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 pub enum TractionError {
     /// A number outside its physical range.
-    #[error("`{field}` = {value} is out of range: expected {expected}")]
+    #[error("`{field}` = {} is out of range: expected {expected}", crate::math::units::shortest(*value))]
     OutOfRange {
         /// Field name as it appears in the struct (and, with the same name, in files).
         field: &'static str,

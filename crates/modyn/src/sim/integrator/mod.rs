@@ -103,16 +103,17 @@ pub enum Ending<const N: usize> {
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 pub enum IntegrationError {
     /// The state or its rate became NaN or infinite.
-    #[error("the state became non-finite at t = {t_s} s")]
+    #[error("the state became non-finite at t = {} s", crate::math::units::shortest(*t_s))]
     NonFinite {
         /// Time of the last good state [s].
         t_s: f64,
     },
     /// The step size fell below what floating point can resolve at this time.
     #[error(
-        "step size underflow at t = {t_s} s (h = {h_s:.3e} s): the motion changes faster than a step can \
+        "step size underflow at t = {} s (h = {h_s:.3e} s): the motion changes faster than a step can \
          follow — the problem is stiff or singular here; look for an input (force, torque, damping) far too \
-         large for the model's masses and inertias, or a configuration where the mass matrix is singular"
+         large for the model's masses and inertias, or a configuration where the mass matrix is singular",
+        crate::math::units::shortest(*t_s)
     )]
     StepSizeUnderflow {
         /// Time [s].
@@ -122,8 +123,9 @@ pub enum IntegrationError {
     },
     /// More steps than allowed.
     #[error(
-        "gave up after {steps} steps at t = {t_s} s: the motion needs more steps than allowed; shorten \
-         t_end_s, loosen rtol / atol, or look for an input that makes the motion oscillate very fast"
+        "gave up after {steps} steps at t = {} s: the motion needs more steps than allowed; shorten \
+         t_end_s, loosen rtol / atol, or look for an input that makes the motion oscillate very fast",
+        crate::math::units::shortest(*t_s)
     )]
     TooManySteps {
         /// Time reached [s].
