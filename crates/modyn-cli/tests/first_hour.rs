@@ -281,3 +281,19 @@ fn the_vehicle_coriolis_matrix_at_rest_in_theta_prints_zeros() {
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert!(doc["reduced_coriolis_matrix"][0][1].as_f64().unwrap().abs() > 1e-6, "{}", doc["reduced_coriolis_matrix"]);
 }
+
+/// Found by the new-user test: a scenario or task given as the model says what it is, and a
+/// `size` with nothing to size is an error (exit 1), said once.
+#[test]
+fn the_wrong_file_or_nothing_to_do_is_said_plainly() {
+    for (file, hint) in [("scenarios/case2.toml", "--scenario"), ("tasks/lift.toml", "--task")] {
+        let o = modyn(&["check", file]);
+        let err = text(&o).1;
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(err.contains("missing key `kind`") && err.contains(hint), "{err}");
+    }
+    let o = modyn(&["size", "models/planar-2link.toml"]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(out.is_empty() && err.matches("nothing to size").count() == 1, "{out}\n{err}");
+}

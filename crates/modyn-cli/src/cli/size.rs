@@ -51,7 +51,7 @@ pub fn run(o: &Args) -> anyhow::Result<()> {
         return Err(UserError(format!("--{} {value}: expected {expected}", name.replace('_', "-"))).into());
     }
     let at = |e: &dyn std::fmt::Display| UserError(format!("{}: {e}", o.model.display()));
-    let (text, shortfalls) = match model {
+    let (text, shortfalls, nothing) = match model {
         Model::Chain(chain) => {
             let compiled = ChainModel::compile(&chain); // one model for the task and the sizing
             let run = match o.task.as_deref() {
@@ -66,7 +66,8 @@ pub fn run(o: &Args) -> anyhow::Result<()> {
                 TextOrJson::Text => chain_text(&chain, &sizing),
                 TextOrJson::Json => modyn::report::table::json_text(&chain_json(&chain, &sizing)),
             };
-            (text, sizing.shortfalls())
+            let nothing = sizing.at_point.is_none() && sizing.along_task.is_empty();
+            (text, sizing.shortfalls(), nothing)
         }
         Model::Vehicle(v) => {
             if o.task.is_some() {
@@ -77,9 +78,17 @@ pub fn run(o: &Args) -> anyhow::Result<()> {
                 TextOrJson::Text => wheel_motor_text(&sizing),
                 TextOrJson::Json => modyn::report::table::json_text(&wheel_motor_json(&sizing)),
             };
-            (text, sizing.shortfalls())
+            (text, sizing.shortfalls(), false)
         }
     };
+    if nothing {
+        let what = if o.task.is_some() {
+            "no module has a [modules.drive] table (docs/model-format.md, \"Drives\")"
+        } else {
+            "give --task, or a ball-screw drive and an [operating_point] in the model"
+        };
+        return Err(UserError(format!("{}: nothing to size: {what}", o.model.display())).into());
+    }
     super::emit(&text)?;
     if shortfalls.is_empty() {
         return Ok(());

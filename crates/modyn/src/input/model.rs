@@ -35,11 +35,25 @@ pub fn parse(source: &SourceFile) -> Result<(Model, Vec<Warning>), InputError> {
     #[derive(Deserialize)]
     struct Kind {
         kind: Option<Spanned<String>>,
+        // what other files have, to say what this one is when it is not a model
+        solver: Option<toml::Value>,
+        motions: Option<toml::Value>,
+        motor: Option<toml::Value>,
     }
     // Peek at `kind` only (other keys ignored); the full schema of that kind is checked next.
     let kind: Kind = source.parse()?;
     let Some(kind) = kind.kind else {
-        return Err(source.error_at(0, Some("kind"), format!("missing key `kind`; expected one of {KINDS}")));
+        let looks_like = match (&kind.solver, &kind.motions, &kind.motor) {
+            (Some(_), _, _) => " (this looks like a scenario: give it with --scenario)",
+            (_, Some(_), _) => " (this looks like a task: give it with --task)",
+            (_, _, Some(_)) => " (this looks like a motor catalogue: give it with --catalogue)",
+            _ => "",
+        };
+        return Err(source.error_at(
+            0,
+            Some("kind"),
+            format!("missing key `kind`; expected one of {KINDS}{looks_like}"),
+        ));
     };
     match kind.get_ref().as_str() {
         "center-articulated" => super::vehicle::parse(source).map(|(v, w)| (Model::Vehicle(v), w)),
