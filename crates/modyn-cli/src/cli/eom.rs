@@ -20,9 +20,9 @@ use modyn::symbolic;
 pub struct Args {
     /// Model file (TOML).
     pub model: PathBuf,
-    /// State as NAME=VALUE pairs in SI units (rad, rad/s, m), comma-separated; for the
-    /// vehicle: phi_b, theta, phi_b_dot, theta_dot, and optionally x_b, y_b, psi_b.
-    /// Missing ones are 0.
+    /// State as NAME=VALUE pairs, SI (m, rad, per s), comma-separated, missing ones 0: a chain's
+    /// module names with _dot, _ddot (q1=0.5,q1_dot=1); the vehicle's phi_b, theta, phi_b_dot,
+    /// theta_dot, and optionally x_b, y_b, psi_b.
     #[arg(long, default_value = "")]
     pub at: String,
     /// Output format.
