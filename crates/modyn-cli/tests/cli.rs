@@ -304,4 +304,5 @@ fn usage_errors_exit_1_and_help_exits_0() {
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o).1.contains("--no-such-flag"));
     assert_eq!(modyn(&["--help"]).status.code(), Some(0));
+    assert!(text(&modyn(&["--version"])).0.starts_with("modyn 0."), "the command's name, not the crate's");
 }

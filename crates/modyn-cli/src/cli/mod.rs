@@ -20,7 +20,7 @@ pub use errors::{DoesNotFit, UserError, exit_code};
 
 /// modyn: equations of motion, simulation and drive sizing for modular mobile robots.
 #[derive(Debug, Parser)]
-#[command(version, about, long_about = None)]
+#[command(name = "modyn", version, about, long_about = None)]
 pub struct Args {
     /// What to do.
     #[command(subcommand)]
