@@ -48,6 +48,7 @@
 // cold path of reading a file, so boxing them would buy nothing.
 #![allow(clippy::result_large_err)]
 
+pub mod design;
 pub mod dynamics;
 pub mod input;
 pub mod io;

@@ -30,7 +30,13 @@ pub fn serial_chain(n: usize) -> Chain {
             }
         })
         .collect();
-    Chain { name: format!("serial-{n}"), modules, gravity_m_s2: Vector3::new(0.0, 0.0, -9.81), operating_point: None }
+    Chain {
+        name: format!("serial-{n}"),
+        modules,
+        gravity_m_s2: Vector3::new(0.0, 0.0, -9.81),
+        operating_point: None,
+        arrangement: Default::default(),
+    }
 }
 
 #[cfg(test)]

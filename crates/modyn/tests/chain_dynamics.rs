@@ -35,7 +35,13 @@ fn body(mass: f64, com: [f64; 3], inertia: [f64; 3]) -> Body {
 }
 
 fn chain(modules: Vec<ChainModule>, gravity: [f64; 3]) -> Chain {
-    Chain { name: "test".into(), modules, gravity_m_s2: Vector3::from(gravity), operating_point: None }
+    Chain {
+        name: "test".into(),
+        modules,
+        gravity_m_s2: Vector3::from(gravity),
+        operating_point: None,
+        arrangement: Default::default(),
+    }
 }
 
 /// Planar two-link arm about z, gravity −y: the textbook closed forms (e.g. Spong, Hutchinson &

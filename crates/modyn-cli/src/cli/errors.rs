@@ -36,6 +36,7 @@ fn exit_status(err: &anyhow::Error) -> u8 {
             || e.is::<modyn::motion::inverse::InverseError>()
             || e.is::<modyn::symbolic::SymbolicError>()
             || e.is::<modyn::sizing::traction::MissingTable>()
+            || e.is::<modyn::design::arrangement::ArrangementError>()
             // the report's other failures are the built-in models' (bugs); its output is the user's
             || e.downcast_ref::<modyn::report::vehicle::ReportError>()
                 .is_some_and(|r| matches!(r, modyn::report::vehicle::ReportError::Output(_)))

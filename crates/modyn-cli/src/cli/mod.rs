@@ -5,6 +5,7 @@
 //! physics the input leads to, such as a singular pose); 2 an internal error (a bug); 3 the
 //! result is complete but the design does not hold (`size`: no motor fits or a check fails).
 
+mod arrange;
 mod check;
 mod eom;
 mod errors;
@@ -49,6 +50,9 @@ pub enum Command {
     /// the steepest climbable inclination. Needs the model's `[wall_press]` table and its
     /// `[traction]` table (or the flags --friction, --rolling-resistance, --max-wheel-torque-nm).
     Traction(traction::Args),
+    /// Rank every order of a chain's modules (its `[arrangement]` rules allowing) by the energy
+    /// its drives spend along a task.
+    Arrange(arrange::Args),
     /// Run everything on the built-in models and write a report.
     Report(report::Args),
 }
@@ -63,6 +67,7 @@ impl Command {
             Command::Inverse(a) => a.format == inverse::Format::Json,
             Command::Size(a) => a.format == TextOrJson::Json,
             Command::Traction(a) => a.flags.format == TextOrJson::Json,
+            Command::Arrange(a) => a.format == TextOrJson::Json,
             Command::Report(_) => false,
         }
     }
@@ -101,6 +106,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Command::Inverse(a) => inverse::run(&a),
         Command::Size(a) => size::run(&a),
         Command::Traction(a) => traction::run(&a),
+        Command::Arrange(a) => arrange::run(&a),
         Command::Report(a) => report::run(&a),
     }
 }

@@ -8,7 +8,7 @@ use super::drive::{DriveFile, drive};
 use super::source::{InputError, SourceFile, Warning};
 use super::values::{Expect, checked, file_stem, number};
 use crate::model::chain::inertia_problem;
-use crate::model::{Body, Chain, ChainModule, ChainState, JointKind};
+use crate::model::{ArrangementRules, Body, Chain, ChainModule, ChainState, JointKind};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -21,6 +21,14 @@ struct ChainFile {
     gravity_m_s2: Spanned<Vec<Spanned<f64>>>,
     modules: Option<Spanned<Vec<ChainModuleFile>>>,
     operating_point: Option<std::collections::BTreeMap<Spanned<String>, Spanned<f64>>>,
+    arrangement: Option<ArrangementFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ArrangementFile {
+    fixed: Option<std::collections::BTreeMap<Spanned<String>, Spanned<i64>>>,
+    adjacent: Option<Vec<Spanned<Vec<Spanned<String>>>>>,
 }
 
 #[derive(Deserialize)]
@@ -210,6 +218,7 @@ pub(crate) fn parse(source: &SourceFile) -> Result<(Chain, Vec<Warning>), InputE
         modules,
         gravity_m_s2,
         operating_point: None,
+        arrangement: Default::default(),
     };
     if let Some(point) = &file.operating_point {
         let names = chain.state_names();
@@ -232,5 +241,55 @@ pub(crate) fn parse(source: &SourceFile) -> Result<(Chain, Vec<Warning>), InputE
         }
         chain.operating_point = Some(state);
     }
+    if let Some(a) = &file.arrangement {
+        chain.arrangement = arrangement(source, &chain, a)?;
+    }
     Ok((chain, warnings))
+}
+
+/// `[arrangement]`: `fixed = { v1 = 1 }` (1-based positions), `adjacent = [["v2", "v3"]]`.
+fn arrangement(source: &SourceFile, chain: &Chain, a: &ArrangementFile) -> Result<ArrangementRules, InputError> {
+    let names = chain.coordinate_names();
+    let module = |name: &Spanned<String>, key: &str| {
+        names.iter().position(|n| n == name.get_ref()).ok_or_else(|| {
+            source.error_at(
+                name.span().start,
+                Some(key),
+                format!("`{}` is not a module of this chain; expected one of {}", name.get_ref(), names.join(", ")),
+            )
+        })
+    };
+    let mut rules = ArrangementRules::default();
+    for (name, position) in a.fixed.iter().flatten() {
+        let key = format!("arrangement.fixed.{}", name.get_ref());
+        let m = module(name, &key)?;
+        let p = *position.get_ref();
+        if !(1..=names.len() as i64).contains(&p) {
+            return Err(source.value_error(
+                position.span(),
+                &key,
+                format!("expected a position 1 ..= {} (1 is the base)", names.len()),
+            ));
+        }
+        if let Some(&(other, _)) = rules.fixed.iter().find(|&&(_, q)| q == p as usize - 1) {
+            return Err(source.value_error(
+                position.span(),
+                &key,
+                format!("position {p} is already `{}`'s", names[other]),
+            ));
+        }
+        rules.fixed.push((m, p as usize - 1));
+    }
+    for (k, pair) in a.adjacent.iter().flatten().enumerate() {
+        let key = format!("arrangement.adjacent[{k}]");
+        let [x, y] = pair.get_ref().as_slice() else {
+            return Err(source.value_error(pair.span(), &key, "expected a pair of module names"));
+        };
+        let (x, y) = (module(x, &key)?, module(y, &key)?);
+        if x == y {
+            return Err(source.value_error(pair.span(), &key, "expected two different modules"));
+        }
+        rules.adjacent.push((x, y));
+    }
+    Ok(rules)
 }

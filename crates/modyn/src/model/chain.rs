@@ -117,6 +117,30 @@ pub struct Chain {
     pub gravity_m_s2: Vector3<f64>,
     /// The state its drives are sized at, if the file gives one (`[operating_point]`).
     pub operating_point: Option<ChainState>,
+    /// What reordering its modules may do (`[arrangement]`, for `modyn arrange`).
+    pub arrangement: ArrangementRules,
+}
+
+/// Constraints on the orders of a chain's modules (`[arrangement]`): modules pinned to a
+/// position, pairs that must stay adjacent. Empty: every order is allowed.
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
+pub struct ArrangementRules {
+    /// (module index, position from 0) pairs: the module stays there.
+    pub fixed: Vec<(usize, usize)>,
+    /// Pairs of module indices that must be neighbours, in either order.
+    pub adjacent: Vec<(usize, usize)>,
+}
+
+impl ArrangementRules {
+    /// True if `order` (module indices, base first) keeps every rule.
+    pub fn allows(&self, order: &[usize]) -> bool {
+        let position = |m: usize| order.iter().position(|&o| o == m);
+        self.fixed.iter().all(|&(m, p)| order.get(p) == Some(&m))
+            && self.adjacent.iter().all(|&(a, b)| match (position(a), position(b)) {
+                (Some(x), Some(y)) => x.abs_diff(y) == 1,
+                _ => false,
+            })
+    }
 }
 
 impl Chain {
@@ -161,6 +185,30 @@ impl Chain {
     /// Sets the state variable `state_names()[k]` of `state` to `value`.
     pub fn assign(state: &mut ChainState, k: usize, value: f64) {
         [&mut state.q, &mut state.qd, &mut state.qdd][k % 3][k / 3] = value;
+    }
+
+    /// The chain with its modules in `order` (indices of `self.modules`, base first): each
+    /// module keeps its own geometry, body and drive wherever it sits; the operating point's
+    /// values move with their modules. Panics if `order` is not a permutation of 0..n.
+    pub fn reordered(&self, order: &[usize]) -> Chain {
+        let mut seen = vec![false; self.dof()];
+        assert!(
+            order.len() == self.dof() && order.iter().all(|&i| !std::mem::replace(&mut seen[i], true)),
+            "{order:?} is not an order of {} modules",
+            self.dof()
+        );
+        let pick = |v: &[f64]| order.iter().map(|&i| v[i]).collect::<Vec<f64>>();
+        Chain {
+            name: self.name.clone(),
+            modules: order.iter().map(|&i| self.modules[i].clone()).collect(),
+            gravity_m_s2: self.gravity_m_s2,
+            operating_point: self.operating_point.as_ref().map(|s| ChainState {
+                q: pick(&s.q),
+                qd: pick(&s.qd),
+                qdd: pick(&s.qdd),
+            }),
+            arrangement: ArrangementRules::default(),
+        }
     }
 
     /// The sum of the bodies' masses [kg].

@@ -377,6 +377,23 @@ pub struct Task {
 }
 
 impl Task {
+    /// The same task for the chain with its modules in `order` (indices, base first;
+    /// `Chain::reordered`): every motion moves with its module. Panics if `order` is not a
+    /// permutation of 0..n.
+    pub fn reordered(&self, order: &[usize]) -> Task {
+        assert_eq!(order.len(), self.dof(), "an order of the task's modules");
+        let new_index = |old: usize| order.iter().position(|&o| o == old).expect("a permutation");
+        Task {
+            name: self.name.clone(),
+            description: self.description.clone(),
+            duration_s: self.duration_s,
+            modules: order.iter().map(|&i| self.modules[i].clone()).collect(),
+            initial: order.iter().map(|&i| self.initial[i]).collect(),
+            motions: self.motions.iter().map(|m| Motion { index: new_index(m.index), ..m.clone() }).collect(),
+            motion_of: order.iter().map(|&i| self.motion_of[i]).collect(),
+        }
+    }
+
     /// Number of coordinates.
     pub fn dof(&self) -> usize {
         self.modules.len()

@@ -1,5 +1,6 @@
 //! Reports: tables, plots, and the report directory `modyn report` writes.
 
+pub mod arrangement;
 pub mod chain;
 pub mod check;
 pub mod eom;

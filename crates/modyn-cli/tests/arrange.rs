@@ -1,0 +1,104 @@
+//! `modyn arrange`: every allowed order of a chain's modules, ranked by the work its drives do
+//! along a task. Checked against `modyn inverse` on the chain written out in each order (a model
+//! file whose `[[modules]]` blocks are permuted), independent of the thread count, and its bad
+//! input refused with the key.
+
+mod common;
+
+use common::{modyn, shipped, text, write};
+
+const DEMINING: &str = "models/trttr-demining.toml";
+const TASK: &str = "tasks/trttr-demining.toml";
+
+/// The model file with its `[[modules]]` blocks (each with its `[modules.drive]`) in `order`.
+fn written_out(model: &str, order: &[&str]) -> String {
+    let start = model.find("[[modules]]").unwrap();
+    let end = model.find("\n[arrangement]").unwrap();
+    let blocks: Vec<&str> = model[start..end].split("[[modules]]").skip(1).collect();
+    let named = |name: &str| {
+        *blocks.iter().find(|b| b.contains(&format!("\nname = \"{name}\""))).unwrap_or_else(|| panic!("{name}"))
+    };
+    let body: String = order.iter().map(|n| format!("[[modules]]{}\n", named(n).trim_end())).collect();
+    // the operating point belongs to the file's order, and [arrangement] is not needed here
+    let tail = &model[end..];
+    let tail = &tail[tail.find("[operating_point]").unwrap()..];
+    format!("{}{body}\n{tail}", &model[..start])
+}
+
+fn search(extra_env: Option<(&str, &str)>) -> serde_json::Value {
+    let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_modyn"));
+    cmd.args(["arrange", DEMINING, "--task", TASK, "--format", "json"]).current_dir(common::root());
+    if let Some((k, v)) = extra_env {
+        cmd.env(k, v);
+    }
+    let o = cmd.output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+/// An order's mechanical work is the sum of `positive_work_j` that `modyn inverse` reports for
+/// the chain written out in that order: equal but for the JSON round trip of the two sums
+/// (serde_json's parser may read a number one ulp off: 1e-14 relative allows for both).
+#[test]
+fn an_orders_work_is_what_inverse_reports_for_the_chain_in_that_order() {
+    let found = search(None);
+    assert_eq!((found["orders_total"].as_u64(), found["orders_evaluated"].as_u64()), (Some(120), Some(24)));
+    let ranking = found["ranking"].as_array().unwrap();
+    let works: Vec<f64> = ranking.iter().map(|r| r["mechanical_work_j"].as_f64().unwrap()).collect();
+    assert!(works.windows(2).all(|w| w[0] <= w[1]), "ranked best first");
+    let dir = tempfile::tempdir().unwrap();
+    let model = shipped(DEMINING);
+    for r in [&ranking[0], &ranking[11], &ranking[23]] {
+        let order: Vec<&str> = r["order"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+        assert_eq!(order[0], "v1", "v1 is pinned to the base");
+        let file = write(dir.path(), "ordered.toml", &written_out(&model, &order));
+        let o = modyn(&["inverse", file.to_str().unwrap(), "--task", TASK, "--format", "json"]);
+        assert!(o.status.success(), "{order:?}: {}", text(&o).1);
+        let run: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let sum: f64 = run["summary"]
+            .as_array()
+            .unwrap_or_else(|| panic!("{run}"))
+            .iter()
+            .map(|m| m["positive_work_j"].as_f64().unwrap())
+            .sum();
+        let want = r["mechanical_work_j"].as_f64().unwrap();
+        assert!((sum - want).abs() <= 1e-14 * want.abs(), "{order:?}: inverse {sum} J, arrange {want} J");
+    }
+}
+
+/// The ranking is a total order (ties broken by the order's names): one thread or many, the same.
+#[test]
+fn the_ranking_does_not_depend_on_the_thread_count() {
+    let (one, two) = (search(Some(("RAYON_NUM_THREADS", "1"))), search(Some(("RAYON_NUM_THREADS", "2"))));
+    assert_eq!(one["ranking"], two["ranking"]);
+}
+
+#[test]
+fn bad_arrangements_are_refused_with_the_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = shipped(DEMINING);
+    for (rules, want) in [
+        ("fixed = { v9 = 1 }", "arrangement.fixed.v9"),
+        ("fixed = { v1 = 7 }", "expected a position 1 ..= 5"),
+        ("fixed = { v1 = 1, q1 = 1 }", "already"),
+        ("adjacent = [[\"v2\"]]", "arrangement.adjacent[0]"),
+    ] {
+        let f = write(dir.path(), "bad.toml", &model.replace("fixed = { v1 = 1 }", rules));
+        let o = modyn(&["arrange", f.to_str().unwrap(), "--task", TASK]);
+        let err = text(&o).1;
+        assert_eq!(o.status.code(), Some(1), "{rules}: {err}");
+        assert!(err.contains("bad.toml:") && err.contains(want), "{rules}: {err}");
+    }
+    // rules no order keeps: v1 on the base and next to q2, q2 next to q1, and q1 pinned at 4
+    let f = write(
+        dir.path(),
+        "none.toml",
+        &model.replace(
+            "fixed = { v1 = 1 }",
+            "fixed = { v1 = 1, q1 = 4 }\nadjacent = [[\"v1\", \"q2\"], [\"q2\", \"q1\"]]",
+        ),
+    );
+    let o = modyn(&["arrange", f.to_str().unwrap(), "--task", TASK]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o).1.contains("no order of the 5 modules keeps"), "{}", text(&o).1);
+}
