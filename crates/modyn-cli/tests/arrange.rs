@@ -102,3 +102,21 @@ fn bad_arrangements_are_refused_with_the_key() {
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o).1.contains("no order of the 5 modules keeps"), "{}", text(&o).1);
 }
+
+/// What docs/errata.md (E000-9) says of the shipped arm and task: the paper's order v1 q1 v2 v3
+/// q2 ranks 8th of 24 by mechanical work, and the best order, v1 v3 v2 q2 q1, needs 47 % less.
+#[test]
+fn the_errata_figures_are_what_the_search_finds() {
+    let found = search(None);
+    let ranking = found["ranking"].as_array().unwrap();
+    let names = |r: &serde_json::Value| {
+        r["order"].as_array().unwrap().iter().map(|n| n.as_str().unwrap().to_string()).collect::<Vec<_>>().join(" ")
+    };
+    let rank = ranking.iter().position(|r| names(r) == "v1 q1 v2 v3 q2").unwrap() + 1;
+    assert_eq!(rank, 8);
+    assert_eq!(names(&ranking[0]), "v1 v3 v2 q2 q1");
+    let work = |k: usize| ranking[k]["mechanical_work_j"].as_f64().unwrap();
+    let saving = 1.0 - work(0) / work(rank - 1);
+    assert!((0.465..0.475).contains(&saving), "{saving}");
+    assert!((work(0) - 9.35).abs() < 0.01 && (work(rank - 1) - 17.65).abs() < 0.01, "{} {}", work(0), work(rank - 1));
+}
