@@ -177,6 +177,17 @@ fn inverse_verb() {
 }
 
 #[test]
+fn arrange_verb() {
+    for format in ["text", "json"] {
+        check(
+            &format!("arrange-trttr-demining-{format}"),
+            &["arrange", "models/trttr-demining.toml", "--task", "tasks/trttr-demining.toml", "--format", format],
+            None,
+        );
+    }
+}
+
+#[test]
 fn size_verb() {
     for format in ["text", "json"] {
         check(&format!("size-vehicle-{format}"), &["size", VEHICLE, "--format", format], None);

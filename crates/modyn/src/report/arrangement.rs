@@ -12,11 +12,11 @@ pub fn search_text(chain: &Chain, found: &ArrangementSearch, top: usize) -> Stri
         Objective::PeakPower => "peak power",
     };
     let mut t = format!(
-        "arrangements of `{}`: {} orders allowed of {} ({} ms), ranked by {by}\n\n",
+        "arrangements of `{}`: {} orders allowed of {} ({:.3} ms), ranked by {by}\n\n",
         chain.name,
         found.orders_evaluated,
         found.orders_total,
-        fmt(found.wall_time_s * 1e3)
+        found.wall_time_s * 1e3
     );
     let own: Vec<String> = chain.coordinate_names().iter().map(|s| s.to_string()).collect();
     let rows: Vec<Vec<String>> = found
