@@ -12,6 +12,7 @@
 //!              sizing               ball screw (seed 000), traction and wall press (seed 001),
 //!                                   motor catalogue, transmissions, duty cycles, motor choice
 //!              papers               each paper's printed equations and tables, the thing being checked
+//!              design               the arrangement of a chain's modules, ranked by the work its drives do
 //!                                               │
 //!              report               text / CSV / JSON / Markdown, SVG and PNG plots (words only)
 //!              io                   atomic files, all-or-nothing output directories
