@@ -3,7 +3,7 @@
 
 use serde_json::{Map, Value, json};
 
-use super::table::csv_rows;
+use super::table::csv;
 use crate::sim::run::Run;
 
 /// The CSV header: `t_s`, the state's columns, `kinetic_energy_j`, `potential_energy_j` (if the
@@ -33,7 +33,7 @@ fn row(run: &Run, k: usize) -> Vec<f64> {
 
 /// The run as CSV, numbers in shortest round-trip form.
 pub fn run_csv(run: &Run) -> String {
-    csv_rows(&header(run), (0..run.len()).map(|k| row(run, k)))
+    csv(&header(run), (0..run.len()).map(|k| row(run, k).into_iter().map(Some).collect::<Vec<_>>()))
 }
 
 /// The run as JSON: `series` (each column of [`header`] as an array), `stats` and

@@ -84,28 +84,13 @@ pub fn fmt(x: f64) -> String {
     }
 }
 
-/// A CSV document: a header line, then one line per row, numbers in shortest round-trip form.
-pub fn csv<const N: usize>(columns: &[&str; N], rows: impl Iterator<Item = [f64; N]>) -> String {
-    csv_optional(columns, rows.map(|r| r.map(Some)))
-}
-
-/// A CSV document with a header of any length and rows of numbers.
-pub fn csv_rows(columns: &[String], rows: impl Iterator<Item = Vec<f64>>) -> String {
-    let mut out = columns.join(",");
+/// A CSV document: a header line, then one line per row, numbers in shortest round-trip form
+/// ([`shortest`]), `None` as an empty field.
+pub fn csv<H: AsRef<str>, R: AsRef<[Option<f64>]>>(columns: &[H], rows: impl Iterator<Item = R>) -> String {
+    let mut out = columns.iter().map(AsRef::as_ref).collect::<Vec<_>>().join(",");
     out.push('\n');
     for row in rows {
-        out += &row.iter().map(|&x| shortest(x)).collect::<Vec<_>>().join(",");
-        out.push('\n');
-    }
-    out
-}
-
-/// [`csv`] with missing values: `None` is an empty field.
-pub fn csv_optional<const N: usize>(columns: &[&str; N], rows: impl Iterator<Item = [Option<f64>; N]>) -> String {
-    let mut out = columns.join(",");
-    out.push('\n');
-    for row in rows {
-        let line: Vec<String> = row.iter().map(|x| x.map(shortest).unwrap_or_default()).collect();
+        let line: Vec<String> = row.as_ref().iter().map(|x| x.map(shortest).unwrap_or_default()).collect();
         out += &line.join(",");
         out.push('\n');
     }
@@ -155,7 +140,8 @@ mod tests {
 
     #[test]
     fn csv_round_trips_numbers() {
-        let text = csv(&["a", "b"], [[0.1, -2.5e-17]].into_iter());
+        let text = csv(&["a", "b"], [[Some(0.1), Some(-2.5e-17)]].into_iter());
+        assert_eq!(csv(&["a"], [[None::<f64>]].into_iter()), "a\n\n");
         assert_eq!(text, "a,b\n0.1,-2.5e-17\n");
         let back: f64 = text.lines().nth(1).unwrap().split(',').nth(1).unwrap().parse().unwrap();
         assert_eq!(back, -2.5e-17);

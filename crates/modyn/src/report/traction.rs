@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use super::plot::{Figure, Panel, PlotError, Series, write_svg_and_png};
-use super::table::{csv_optional, fmt, markdown};
+use super::table::{csv, fmt, markdown};
 use super::vehicle::ReportError;
 use crate::model::Vehicle;
 use crate::papers::seed001::{PAPER_001_WHEEL_TORQUE_NM, paper_001_vertical_pipe};
@@ -139,7 +139,7 @@ pub const CSV_COLUMNS: [&str; 17] = [
 /// the wheels slip, or an infinite margin).
 pub fn table_csv(table: &TractionTable) -> String {
     let finite = |x: f64| Some(x).filter(|x| x.is_finite());
-    csv_optional(
+    csv(
         &CSV_COLUMNS,
         table.rows.iter().map(|r| {
             [

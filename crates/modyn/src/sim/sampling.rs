@@ -74,11 +74,6 @@ impl SampleGrid {
         SampleGrid { dt_s, decimal }
     }
 
-    /// The spacing [s].
-    pub fn dt_s(&self) -> f64 {
-        self.dt_s
-    }
-
     /// Sample k's time [s].
     pub fn time(&self, k: usize) -> f64 {
         match self.decimal {
