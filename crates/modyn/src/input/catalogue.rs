@@ -369,6 +369,33 @@ mod tests {
         assert!(consistency_warnings(c.get("VEX Falcon 500").unwrap()).is_empty());
     }
 
+    /// Issue 16 asks for at least ten motors with k_T, winding resistance and rotor inertia from
+    /// datasheets. Each is cross-checked where its figures allow: the stall torque against
+    /// k_T U / R. The Faulhaber 3564K024B prints R = 1.2 Ω rounded to one decimal; its own stall
+    /// torque and k_M give 24 × 20.12 / 371 = 1.30 Ω, so it is the one motor flagged.
+    #[test]
+    fn ten_motors_are_documented_for_copper_loss_and_their_figures_agree() {
+        let c = super::super::builtin::catalogue();
+        let documented: Vec<_> = c
+            .motors
+            .iter()
+            .filter(|m| m.torque_constant_nm_a.is_some() && m.winding.is_some() && m.rotor_inertia_kg_m2.is_some())
+            .collect();
+        assert!(documented.len() >= 10, "{:?}", documented.iter().map(|m| &m.name).collect::<Vec<_>>());
+        let flagged: Vec<_> = documented
+            .iter()
+            .filter(|m| consistency_warnings(m).iter().any(|w| w.figures.contains(&"terminal_resistance_ohm")))
+            .map(|m| m.name.as_str())
+            .collect();
+        assert_eq!(flagged, ["Faulhaber 3564K024B"]);
+        let w = consistency_warnings(c.get("Faulhaber 3564K024B").unwrap());
+        assert!(w[0].message.contains("0.402 N·m"), "{}", w[0]);
+        // their rated torques span 0.023 N·m (small wrist drives) to 2 N·m (the arm's base screw)
+        let rated: Vec<f64> = documented.iter().filter_map(|m| m.rated_torque_nm).collect();
+        assert!(rated.iter().cloned().fold(f64::INFINITY, f64::min) <= 0.025, "{rated:?}");
+        assert!(rated.iter().cloned().fold(0.0, f64::max) >= 2.0, "{rated:?}");
+    }
+
     #[test]
     fn negative_figure_names_line_key_and_value() {
         let text = ONE.replace("peak_torque_nm = 3.0", "peak_torque_nm = -3.0");

@@ -189,6 +189,8 @@ fn relative_difference(a: f64, b: f64) -> f64 {
 /// - for DC and BLDC motors, peak power vs stall torque × no-load speed / 4 (the maximum of
 ///   P = T ω on the linear characteristic T = T_stall (1 − ω/ω₀), at half the stall torque and
 ///   half the no-load speed);
+/// - for DC and BLDC motors with a terminal resistance, stall torque vs k_T U / R (the stall
+///   current is U / R at standstill, where no back-EMF opposes the supply);
 /// - rated speed above the no-load speed; static torque below the rated torque.
 ///
 /// Figures that should agree are compared with [`CONSISTENCY_TOLERANCE`].
@@ -224,6 +226,22 @@ pub fn consistency_warnings(motor: &Motor) -> Vec<Inconsistency> {
                      {linear:.1} W ({:.1} % apart), the maximum power of a linear torque-speed line",
                     rad_s_to_rpm(w),
                     100.0 * relative_difference(p, linear)
+                ),
+            );
+        }
+    }
+    if matches!(m.kind, MotorKind::Dc | MotorKind::Bldc)
+        && let (Some(stall), Some(k_t), Some(Winding::Terminal(r)), Some(u)) =
+            (m.stall_torque_nm, m.torque_constant_nm_a, m.winding, m.voltage_v)
+    {
+        let electrical = k_t * u / r;
+        if relative_difference(stall, electrical) > CONSISTENCY_TOLERANCE {
+            warn(
+                vec!["stall_torque_nm", "torque_constant_nm_a", "terminal_resistance_ohm", "voltage_v"],
+                format!(
+                    "stall torque {stall} N·m disagrees with k_T × U / R = {k_t} N·m/A × {u} V / {r} Ω = \
+                     {electrical:.3} N·m ({:.1} % apart); a rounded resistance is the usual cause",
+                    100.0 * relative_difference(stall, electrical)
                 ),
             );
         }
