@@ -212,6 +212,47 @@ fn no_motor_fits_exits_3_and_the_tool_task_runs() {
     assert!(own["tool_position_error_m"].as_f64().unwrap() < 1e-9);
 }
 
+/// A task file's `[tool]` table states the tool's poses: with the poses `--cartesian` takes from
+/// the file's order, written out in full precision, the search is the same to the last bit; a
+/// goal no order reaches exits 3; a malformed pose names its key and line.
+#[test]
+fn a_tool_table_in_the_task_file_is_a_tool_task() {
+    let o = modyn(&["arrange", DEMINING, "--task", TASK, "--cartesian", "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o).1);
+    let derived: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let tool = &derived["tool"];
+    let v = |x: &serde_json::Value| {
+        let c: Vec<String> = x.as_array().unwrap().iter().map(|c| format!("{:?}", c.as_f64().unwrap())).collect();
+        format!("[{}]", c.join(", "))
+    };
+    let table = |goal_m: &str| {
+        format!(
+            "\n[tool]\nstart_position_m = {}\nstart_direction = {}\ngoal_position_m = {goal_m}\ngoal_direction = {}\n",
+            v(&tool["start"]["position_m"]),
+            v(&tool["start"]["direction"]["world"]),
+            v(&tool["goal"]["direction"]["world"])
+        )
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let task = shipped(TASK);
+    let file = write(dir.path(), "tool.toml", &(task.clone() + &table(&v(&tool["goal"]["position_m"]))));
+    let o = modyn(&["arrange", DEMINING, "--task", file.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o).1);
+    let stated: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(stated["tool"], derived["tool"]);
+    assert!(stated["ranking"] == derived["ranking"], "the same tool task from the file and from --cartesian");
+    let far = write(dir.path(), "far.toml", &(task.clone() + &table("[5.0, 5.0, 5.0]")));
+    let o = modyn(&["arrange", DEMINING, "--task", far.to_str().unwrap()]);
+    let (_, err) = text(&o);
+    assert_eq!(o.status.code(), Some(3), "{err}");
+    assert!(err.contains("no order of the modules can do the task"), "{err}");
+    let bad = write(dir.path(), "bad.toml", &(task + "\n[tool]\nstart_position_m = [0.0, 0.4]\ngoal_position_m = [0.0, 0.4, 0.1]\n"));
+    let o = modyn(&["arrange", DEMINING, "--task", bad.to_str().unwrap()]);
+    let (_, err) = text(&o);
+    assert_ne!(o.status.code(), Some(0));
+    assert!(err.contains("key `tool.start_position_m` = [0.0, 0.4]: expected [x, y, z]"), "{err}");
+}
+
 /// What docs/errata.md (E000-9) says of the energy and the tool task: by electrical energy the
 /// best order is v1 v3 q1 v2 q2 (40.1 J) and the paper's ranks 3rd (43.5 J, 7.8 % more); as a
 /// tool task 13 of the 24 orders cannot do it, and the same best order saves 16 % of the

@@ -39,7 +39,8 @@ pub struct Args {
     #[arg(long)]
     pub exhaustive: bool,
     /// Move the tool (the last module's frame) from the task's start pose to its goal pose, as
-    /// on the model written; each order's joint motions from inverse kinematics.
+    /// on the model written; each order's joint motions from inverse kinematics. A task file
+    /// with a [tool] table is a tool task without this flag, with the table's poses.
     #[arg(long)]
     pub cartesian: bool,
     /// Search only part K of N (1 ≤ K ≤ N; e.g. $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT);
@@ -109,7 +110,7 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
         exhaustive: a.exhaustive,
         shard: a.shard,
         progress: Some(Progress(&tick)),
-        tool: a.cartesian.then(|| modyn::design::cartesian::tool_move_of(&chain, &task)),
+        tool: task.tool.or_else(|| a.cartesian.then(|| modyn::design::cartesian::tool_move_of(&chain, &task))),
     };
     let found = if a.merge.is_empty() { search(&chain, &task, &options)? } else { merged(&a.merge)? };
     bar.finish();

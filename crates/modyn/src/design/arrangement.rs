@@ -33,11 +33,11 @@
 
 use rayon::prelude::*;
 
-use super::cartesian::{ToolMove, joint_task_for};
+use super::cartesian::joint_task_for;
 use super::drives::{DesignPoint, DriveChoice, DriveDesign, OrderDrives, Preference, design_order, nondominated};
 use crate::model::Chain;
 use crate::motion::inverse::InverseError;
-use crate::motion::laws::Task;
+use crate::motion::laws::{Task, ToolMove};
 use crate::motion::work::{LoadScratch, TaskNodes, loads_in_order};
 use crate::sizing::catalogue::Catalogue;
 use crate::sizing::chain::{SizingError, transmission_of};
@@ -281,6 +281,8 @@ pub struct ArrangementSearch {
     pub shard: Option<Shard>,
     /// The model's name.
     pub model: String,
+    /// For a tool task, the poses every order's tool moves between; None for a joint-space task.
+    pub tool: Option<ToolMove>,
 }
 
 impl ArrangementSearch {
@@ -603,6 +605,7 @@ pub fn search(chain: &Chain, task: &Task, options: &SearchOptions) -> Result<Arr
         wall_time_s: started.elapsed().as_secs_f64(),
         shard: options.shard,
         model: chain.name.clone(),
+        tool: options.tool,
     })
 }
 

@@ -18,16 +18,7 @@ use crate::dynamics::chain::{
     IkSettings, IkSolution, ToolDirection, ToolTarget, Workspace, inverse_kinematics_near, tool_pose,
 };
 use crate::model::{Chain, ChainModel};
-use crate::motion::laws::Task;
-
-/// The tool's start and goal.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ToolMove {
-    /// Where the tool starts.
-    pub start: ToolTarget,
-    /// Where it ends.
-    pub goal: ToolTarget,
-}
+use crate::motion::laws::{Task, ToolMove};
 
 /// How an order reaches the tool's poses.
 #[derive(Debug, Clone, PartialEq)]

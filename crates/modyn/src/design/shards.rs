@@ -57,6 +57,7 @@ pub fn merge(parts: Vec<ArrangementSearch>) -> Result<ArrangementSearch, MergeEr
             first.regeneration_efficiency.to_string(),
         )?;
         differs("the number of orders", p.orders_total.to_string(), first.orders_total.to_string())?;
+        differs("the tool's poses", format!("{:?}", p.tool), format!("{:?}", first.tool))?;
         differs("the number of parts", shard.count.to_string(), count.to_string())?;
         if shard.index == 0 || shard.index > count || std::mem::replace(&mut seen[shard.index - 1], true) {
             return Err(MergeError::Parts {
@@ -68,8 +69,8 @@ pub fn merge(parts: Vec<ArrangementSearch>) -> Result<ArrangementSearch, MergeEr
     if let Some(missing) = seen.iter().position(|s| !s) {
         return Err(MergeError::Parts { count, problem: format!("part {} is missing", missing + 1) });
     }
-    let (objective, regeneration_efficiency, orders_total, model) =
-        (first.objective, first.regeneration_efficiency, first.orders_total, first.model.clone());
+    let (objective, regeneration_efficiency, orders_total, model, tool) =
+        (first.objective, first.regeneration_efficiency, first.orders_total, first.model.clone(), first.tool);
     let sum = |f: fn(&ArrangementSearch) -> u64| parts.iter().map(f).sum::<u64>();
     let (orders_evaluated, orders_designed, orders_pruned) =
         (sum(|p| p.orders_evaluated), sum(|p| p.orders_designed), sum(|p| p.orders_pruned));
@@ -89,5 +90,6 @@ pub fn merge(parts: Vec<ArrangementSearch>) -> Result<ArrangementSearch, MergeEr
         wall_time_s,
         shard: None,
         model,
+        tool,
     })
 }

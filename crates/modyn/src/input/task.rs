@@ -16,6 +16,11 @@
 //! move_s = 2.0                  # > 0: how long the move takes
 //! accel_fraction = 0.25         # trapezoid, s-curve: 0 < f <= 0.5
 //! jerk_fraction = 0.5           # s-curve only: 0 < j <= 1
+//! [tool]                        # optional: a point-to-point task for the tool (modyn arrange)
+//! start_position_m = [0.0, 0.4, 0.3]   # the last module's frame origin at the start, world [m]
+//! goal_position_m = [0.5, 0.2, 0.1]    # ... and at the goal
+//! start_direction = [0.0, 0.0, -1.0]   # optional: world direction of the last joint's axis
+//! goal_direction = [0.0, 0.0, -1.0]    # optional, each on its own
 //! ```
 //!
 
@@ -27,8 +32,9 @@ use toml::Spanned;
 
 use super::source::{InputError, LoadError, SourceFile};
 use super::values::{Expect, checked, number};
+use crate::dynamics::chain::{ToolDirection, ToolTarget};
 use crate::model::Chain;
-use crate::motion::laws::{Law, Motion, Task};
+use crate::motion::laws::{Law, Motion, Task, ToolMove};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -38,6 +44,16 @@ struct TaskFile {
     duration_s: Spanned<f64>,
     initial: Option<BTreeMap<String, Spanned<f64>>>,
     motions: Option<Vec<MotionFile>>,
+    tool: Option<ToolFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ToolFile {
+    start_position_m: Spanned<Vec<f64>>,
+    goal_position_m: Spanned<Vec<f64>>,
+    start_direction: Option<Spanned<Vec<f64>>>,
+    goal_direction: Option<Spanned<Vec<f64>>>,
 }
 
 #[derive(Deserialize)]
@@ -219,6 +235,7 @@ pub fn parse(source: &SourceFile, chain: &Chain) -> Result<Task, InputError> {
             });
         }
     }
+    let tool = file.tool.as_ref().map(|t| tool_move(source, chain, t)).transpose()?;
     Ok(Task {
         name: source.output_name(file.name, "task")?,
         description: file.description.unwrap_or_default(),
@@ -227,5 +244,37 @@ pub fn parse(source: &SourceFile, chain: &Chain) -> Result<Task, InputError> {
         initial,
         motions,
         motion_of,
+        tool,
+    })
+}
+
+/// The `[tool]` table: two positions, each with an optional direction for the last module's
+/// joint axis (its tool-frame axis is that of the chain's last module as written; an order
+/// with another module last points that one's axis).
+fn tool_move(source: &SourceFile, chain: &Chain, t: &ToolFile) -> Result<ToolMove, InputError> {
+    let vector = |key: &str, v: &Spanned<Vec<f64>>, nonzero: bool| -> Result<nalgebra::Vector3<f64>, InputError> {
+        let x = v.get_ref();
+        if x.len() != 3 || x.iter().any(|c| !c.is_finite()) {
+            return Err(source.value_error(v.span(), &format!("tool.{key}"), "expected [x, y, z]: three finite numbers"));
+        }
+        let x = nalgebra::Vector3::new(x[0], x[1], x[2]);
+        if nonzero && x.norm() == 0.0 {
+            return Err(source.value_error(v.span(), &format!("tool.{key}"), "expected a non-zero direction"));
+        }
+        Ok(x)
+    };
+    let axis = chain.modules.last().expect("a chain has modules").axis;
+    let target = |position: (&str, &Spanned<Vec<f64>>), direction: (&str, &Option<Spanned<Vec<f64>>>)| {
+        Ok::<_, InputError>(ToolTarget {
+            position_m: vector(position.0, position.1, false)?,
+            direction: match direction.1 {
+                Some(d) => Some(ToolDirection { tool_axis: axis, world: vector(direction.0, d, true)? }),
+                None => None,
+            },
+        })
+    };
+    Ok(ToolMove {
+        start: target(("start_position_m", &t.start_position_m), ("start_direction", &t.start_direction))?,
+        goal: target(("goal_position_m", &t.goal_position_m), ("goal_direction", &t.goal_direction))?,
     })
 }

@@ -38,6 +38,8 @@
 //! At a time where q̈ jumps, [`Task::state`] gives the value just after it (the segment that
 //! starts there); [`Task::state_on_piece`] picks the segment explicitly, for one-sided limits.
 
+use crate::dynamics::chain::ToolTarget;
+
 /// A motion law: the shape of a move from `from` to `to` in `move_s`.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 #[serde(tag = "law", rename_all = "kebab-case")]
@@ -374,6 +376,19 @@ pub struct Task {
     /// For each module, the index of its motion in `motions`.
     #[serde(skip)]
     pub(crate) motion_of: Vec<Option<usize>>,
+    /// The task file's `[tool]` poses, if it states them: a point-to-point task for the tool
+    /// (`modyn arrange` gives each order its own joint goals for it; [`crate::design::cartesian`]).
+    #[serde(skip)]
+    pub tool: Option<ToolMove>,
+}
+
+/// The tool's start and goal.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ToolMove {
+    /// Where the tool starts.
+    pub start: ToolTarget,
+    /// Where it ends.
+    pub goal: ToolTarget,
 }
 
 impl Task {
@@ -392,6 +407,7 @@ impl Task {
             initial: order.iter().map(|&i| self.initial[i]).collect(),
             motion_of: (0..order.len()).map(|j| motions.iter().position(|m| m.index == j)).collect(),
             motions,
+            tool: self.tool,
         }
     }
 

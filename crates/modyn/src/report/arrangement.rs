@@ -32,6 +32,20 @@ pub fn search_text(chain: &Chain, found: &ArrangementSearch, top: usize) -> Stri
         found.orders_pruned,
         found.wall_time_s * 1e3
     );
+    if let Some(tool) = &found.tool {
+        let pose = |p: &crate::dynamics::chain::ToolTarget| {
+            let v = |x: &nalgebra::Vector3<f64>| format!("({:.4}, {:.4}, {:.4})", x.x, x.y, x.z);
+            match &p.direction {
+                Some(d) => format!("{} m, last axis along {}", v(&p.position_m), v(&d.world)),
+                None => format!("{} m", v(&p.position_m)),
+            }
+        };
+        t += &format!(
+            "tool task: the last module's frame from {} to {}; each order's joint goals from inverse kinematics\n\n",
+            pose(&tool.start),
+            pose(&tool.goal)
+        );
+    }
     let own: Vec<String> = chain.coordinate_names().iter().map(|s| s.to_string()).collect();
     let optional = |v: Option<f64>, designed: bool| match v {
         Some(v) => fmt(v),

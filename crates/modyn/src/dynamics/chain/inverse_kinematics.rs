@@ -10,7 +10,7 @@ use crate::model::{ChainModel, JointKind};
 use crate::samples::SplitMix64;
 
 /// Where the tool frame ([`tool_pose`](super::tool_pose)) should be.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ToolTarget {
     /// The tool frame's origin in the world [m].
     pub position_m: Vector3<f64>,
@@ -20,7 +20,7 @@ pub struct ToolTarget {
 
 /// A direction fixed in the tool frame and the world direction it should take (e.g. the last
 /// joint's axis, pointing down). Neither needs unit length; both must be non-zero.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ToolDirection {
     /// The direction in the tool frame's coordinates.
     pub tool_axis: Vector3<f64>,
