@@ -246,7 +246,11 @@ fn a_tool_table_in_the_task_file_is_a_tool_task() {
     let (_, err) = text(&o);
     assert_eq!(o.status.code(), Some(3), "{err}");
     assert!(err.contains("no order of the modules can do the task"), "{err}");
-    let bad = write(dir.path(), "bad.toml", &(task + "\n[tool]\nstart_position_m = [0.0, 0.4]\ngoal_position_m = [0.0, 0.4, 0.1]\n"));
+    let bad = write(
+        dir.path(),
+        "bad.toml",
+        &(task + "\n[tool]\nstart_position_m = [0.0, 0.4]\ngoal_position_m = [0.0, 0.4, 0.1]\n"),
+    );
     let o = modyn(&["arrange", DEMINING, "--task", bad.to_str().unwrap()]);
     let (_, err) = text(&o);
     assert_ne!(o.status.code(), Some(0));
@@ -255,7 +259,7 @@ fn a_tool_table_in_the_task_file_is_a_tool_task() {
 
 /// What docs/errata.md (E000-9) says of the energy and the tool task: by electrical energy the
 /// best order is v1 v3 q1 v2 q2 (40.1 J) and the paper's ranks 3rd (43.5 J, 7.8 % more); as a
-/// tool task 13 of the 24 orders cannot do it, and the same best order saves 16 % of the
+/// tool task 11 of the 24 orders cannot do it (out of reach), and the same best order saves 16 % of the
 /// mechanical work and 34.5 % of the electrical energy.
 #[test]
 fn the_errata_energy_figures_are_what_the_search_finds() {
@@ -277,7 +281,10 @@ fn the_errata_energy_figures_are_what_the_search_finds() {
     assert!((best - 40.1).abs() < 0.05 && (own - 43.5).abs() < 0.05, "{best} {own}");
     assert!((1.0 - best / own - 0.078).abs() < 0.001, "{}", 1.0 - best / own);
     let tool = run(&["--objective", "energy", "--cartesian"]);
-    assert_eq!(tool.iter().filter(|r| r["infeasible_reason"].is_string()).count(), 13);
+    let out_of_reach =
+        |r: &&serde_json::Value| r["infeasible_reason"].as_str().is_some_and(|s| s.contains("cannot reach"));
+    assert_eq!(tool.iter().filter(|r| r["infeasible_reason"].is_string()).count(), 11);
+    assert_eq!(tool.iter().filter(out_of_reach).count(), 11);
     let paper = find(&tool, "v1 q1 v2 v3 q2");
     assert_eq!(names(&tool[0]), "v1 v3 q1 v2 q2");
     let saving = |key: &str| 1.0 - f(&tool[0], key) / f(&tool[paper], key);

@@ -236,7 +236,14 @@ fn a_tool_task_reaches_the_same_poses_in_every_feasible_order() {
         }
         feasible += 1;
     }
-    assert!(feasible >= 5, "{feasible} feasible orders");
+    // the orders that reach the goal do it within their screws' lengths: none is infeasible for a
+    // screw (the goal is solved again within them where the first solution overruns one)
+    assert!(
+        found.ranking.iter().filter_map(|r| r.infeasible_reason.as_deref()).all(|why| why.contains("cannot reach")),
+        "{:?}",
+        found.ranking.iter().filter_map(|r| r.infeasible_reason.as_deref()).collect::<Vec<_>>()
+    );
+    assert!(feasible >= 13, "{feasible} feasible orders");
     // the file's order: its own task, to the inverse kinematics' tolerance
     let plain = search(&arm, &task, &SearchOptions { tool: None, ..options }).unwrap();
     let work = |s: &ArrangementSearch| {
@@ -244,7 +251,7 @@ fn a_tool_task_reaches_the_same_poses_in_every_feasible_order() {
     };
     assert!((work(&found) - work(&plain)).abs() < 1e-6 * work(&plain), "{} against {}", work(&found), work(&plain));
     // out of reach everywhere
-    options.tool = Some(modyn::design::cartesian::ToolMove {
+    options.tool = Some(modyn::motion::laws::ToolMove {
         goal: modyn::dynamics::chain::ToolTarget {
             position_m: nalgebra::Vector3::new(10.0, 10.0, 10.0),
             direction: None,
@@ -257,4 +264,25 @@ fn a_tool_task_reaches_the_same_poses_in_every_feasible_order() {
     // (the unlimited translations reach it, beyond their screws' lengths, or the rest cannot)
     assert!(why.contains("no order of the modules can do the task"), "{why}");
     assert!(none.ranking.iter().any(|r| r.infeasible_reason.as_deref().unwrap().contains("cannot reach")));
+}
+
+/// An unlimited rotation that the task turns past π: inverse kinematics gives angles in
+/// (−π, π], but the same pose a whole turn on is the task's own goal, and the file's order gets
+/// its task back (q1 to 4 rad, not to 4 − 2π: the long way round would cost another 2.28 rad of
+/// motion and change every force along it).
+#[test]
+fn a_tool_task_does_not_turn_an_unlimited_rotation_the_long_way_round() {
+    use modyn::design::cartesian::{joint_task_for, tool_move_of};
+    let arm = modyn::input::builtin::trttr_demining();
+    let mut task = modyn::input::builtin::task("tasks/trttr-demining.toml", &arm).unwrap();
+    let q1 = arm.modules.iter().position(|m| m.name == "q1").unwrap();
+    assert_eq!(arm.modules[q1].travel, None, "q1 turns without limits");
+    let k = task.motions.iter().position(|m| m.index == q1).unwrap();
+    task.motions[k].to = 4.0;
+    let tool = tool_move_of(&arm, &task);
+    let order: Vec<usize> = (0..arm.dof()).collect();
+    let reached = joint_task_for(&arm, &task, &order, &tool).unwrap();
+    for (got, want) in reached.task.motions.iter().zip(&task.motions) {
+        assert!((got.from - want.from).abs() < 1e-9 && (got.to - want.to).abs() < 1e-9, "{got:?} against {want:?}");
+    }
 }

@@ -1,7 +1,8 @@
 //! Point-to-point tasks for the tool: the last module's frame goes from a start pose to a goal
 //! pose, and each order of the modules gets its own joint motions for it.
 //!
-//! The poses come from a joint-space task on the chain in its file's order ([`tool_move_of`]):
+//! The poses are the task file's `[tool]` table ([`Task::tool`]), or come from a joint-space
+//! task on the chain in its file's order ([`tool_move_of`]):
 //! the tool frame's origin ([`tool_pose`]) and the world direction of the last module's joint
 //! axis, at the task's start and at its end. For another order ([`joint_task_for`]) the
 //! joint positions that reach them come from inverse kinematics ([`inverse_kinematics_near`]:
@@ -9,7 +10,10 @@
 //! the task's own start positions, the goal first from the start's solution moved by each
 //! module's own displacement, so that the file's order gets its own task back and the others
 //! the solution nearest it — and every module then moves from its start to its goal
-//! position with its own law and timing from the task. Where the order cannot point its last
+//! position with its own law and timing from the task. Unlimited rotations are taken the
+//! whole turn nearest these guesses (inverse kinematics answers in (−π, π]), and where the goal's
+//! solution moves a ball screw farther than its unsupported length, the goal is solved again
+//! with each screw held within its length of the start. Where the order cannot point its last
 //! axis along the target direction (a different module is last), the position alone is
 //! reached and the search says so; where it cannot reach the position, the order is
 //! infeasible, with the residual.
@@ -17,7 +21,8 @@
 use crate::dynamics::chain::{
     IkSettings, IkSolution, ToolDirection, ToolTarget, Workspace, inverse_kinematics_near, tool_pose,
 };
-use crate::model::{Chain, ChainModel};
+use crate::model::drive::Drive;
+use crate::model::{Chain, ChainModel, JointKind};
 use crate::motion::laws::{Task, ToolMove};
 
 /// How an order reaches the tool's poses.
@@ -69,35 +74,44 @@ pub fn joint_task_for(chain: &Chain, task: &Task, order: &[usize], tool: &ToolMo
     }
     let reordered = chain.reordered(order);
     let model = ChainModel::compile(&reordered);
-    let mut ws = Workspace::new(&model);
     let last_axis = reordered.modules.last().expect("a chain has modules").axis;
     let settings = IkSettings::default();
-    let mut solve = |target: &ToolTarget, near: &[f64]| -> Result<(IkSolution, bool), String> {
+    let solve = |model: &ChainModel, target: &ToolTarget, near: &[f64]| -> Result<(IkSolution, bool), String> {
+        let mut ws = Workspace::new(model);
         let with_direction = ToolTarget {
             direction: target.direction.map(|d| ToolDirection { tool_axis: last_axis, world: d.world }),
             ..*target
         };
-        let full = inverse_kinematics_near(&model, &mut ws, &with_direction, &settings, near);
-        if full.converged {
-            return Ok((full, true));
-        }
-        let position =
-            inverse_kinematics_near(&model, &mut ws, &ToolTarget { direction: None, ..*target }, &settings, near);
-        if position.converged {
-            return Ok((position, false));
-        }
-        Err(format!(
-            "the tool cannot reach ({:.4}, {:.4}, {:.4}) m: {:.3e} m away at best",
-            target.position_m.x, target.position_m.y, target.position_m.z, position.position_error_m
-        ))
+        let full = inverse_kinematics_near(model, &mut ws, &with_direction, &settings, near);
+        let (mut solution, full) = if full.converged {
+            (full, true)
+        } else {
+            let position =
+                inverse_kinematics_near(model, &mut ws, &ToolTarget { direction: None, ..*target }, &settings, near);
+            if !position.converged {
+                return Err(format!(
+                    "the tool cannot reach ({:.4}, {:.4}, {:.4}) m: {:.3e} m away at best",
+                    target.position_m.x, target.position_m.y, target.position_m.z, position.position_error_m
+                ));
+            }
+            (position, false)
+        };
+        unwrap_toward(&reordered, &mut solution.q, near);
+        Ok((solution, full))
     };
     // first guesses: the task's own start positions of the modules, then the start's solution
     // moved by each module's own displacement (for the file's order: the task itself)
     let motion = |j: usize| task.motion_of(order[j]).expect("every module moves");
     let guess: Vec<f64> = (0..order.len()).map(|j| motion(j).from).collect();
-    let (start, start_direction) = solve(&tool.start, &guess)?;
+    let (start, start_direction) = solve(&model, &tool.start, &guess)?;
     let guess: Vec<f64> = (0..order.len()).map(|j| start.q[j] + motion(j).to - motion(j).from).collect();
-    let (goal, goal_direction) = solve(&tool.goal, &guess)?;
+    let (mut goal, mut goal_direction) = solve(&model, &tool.goal, &guess)?;
+    if let Some(bounded) = screws_bounded_around(&reordered, &start.q, &goal.q)
+        && let Ok(within) = solve(&ChainModel::compile(&bounded), &tool.goal, &guess)
+        && within.1 >= goal_direction
+    {
+        (goal, goal_direction) = within;
+    }
     let mut reached = task.clone();
     for (j, &module) in order.iter().enumerate() {
         let k = task.motion_of(module).map(|m| task.motions.iter().position(|x| std::ptr::eq(x, m)));
@@ -112,4 +126,40 @@ pub fn joint_task_for(chain: &Chain, task: &Task, order: &[usize], tool: &ToolMo
         position_error_m: start.position_error_m.max(goal.position_error_m),
         direction_error_rad,
     })
+}
+
+/// Rotations without a travel of `q` moved by whole turns to lie nearest `near` (the same
+/// pose): inverse kinematics returns them in (−π, π], and a move from start to goal should not
+/// go the long way round, nor the file's own task come back shifted by a turn.
+fn unwrap_toward(chain: &Chain, q: &mut [f64], near: &[f64]) {
+    use std::f64::consts::TAU;
+    for ((x, &n), module) in q.iter_mut().zip(near).zip(&chain.modules) {
+        if module.kind == JointKind::Rotation && module.travel.is_none() {
+            *x += TAU * ((n - *x) / TAU).round();
+        }
+    }
+}
+
+/// `chain` with each ball-screw module's travel narrowed to its unsupported length around its
+/// start position, if the goal `goal_q` moves some screw farther than that from `start_q`;
+/// None if every screw's move fits. The goal is then solved again within these travels, so that
+/// an order with another solution within its screws' lengths is not called infeasible.
+fn screws_bounded_around(chain: &Chain, start_q: &[f64], goal_q: &[f64]) -> Option<Chain> {
+    let length = |m: &crate::model::ChainModule| match &m.drive {
+        Some(Drive::BallScrew { vendor, .. }) => vendor.unsupported_length_m,
+        _ => None,
+    };
+    let too_far =
+        chain.modules.iter().enumerate().any(|(j, m)| length(m).is_some_and(|l| (goal_q[j] - start_q[j]).abs() > l));
+    if !too_far {
+        return None;
+    }
+    let mut bounded = chain.clone();
+    for (j, m) in bounded.modules.iter_mut().enumerate() {
+        if let Some(l) = length(m) {
+            let [lo, hi] = m.travel.unwrap_or([f64::NEG_INFINITY, f64::INFINITY]);
+            m.travel = Some([lo.max(start_q[j] - l), hi.min(start_q[j] + l)]);
+        }
+    }
+    Some(bounded)
 }

@@ -255,7 +255,11 @@ fn tool_move(source: &SourceFile, chain: &Chain, t: &ToolFile) -> Result<ToolMov
     let vector = |key: &str, v: &Spanned<Vec<f64>>, nonzero: bool| -> Result<nalgebra::Vector3<f64>, InputError> {
         let x = v.get_ref();
         if x.len() != 3 || x.iter().any(|c| !c.is_finite()) {
-            return Err(source.value_error(v.span(), &format!("tool.{key}"), "expected [x, y, z]: three finite numbers"));
+            return Err(source.value_error(
+                v.span(),
+                &format!("tool.{key}"),
+                "expected [x, y, z]: three finite numbers",
+            ));
         }
         let x = nalgebra::Vector3::new(x[0], x[1], x[2]);
         if nonzero && x.norm() == 0.0 {

@@ -113,18 +113,18 @@ pub fn search_text(chain: &Chain, found: &ArrangementSearch, top: usize) -> Stri
     }
     if let Some(k) = found.ranking.iter().position(|r| r.order == own) {
         let (best, mine) = (&found.ranking[0], &found.ranking[k]);
-        let (b, m, what) = match found.objective {
+        let (b, m, what, unit) = match found.objective {
             Objective::MechanicalWork => {
-                (Some(best.mechanical_work_j), Some(mine.mechanical_work_j), "mechanical work")
+                (Some(best.mechanical_work_j), Some(mine.mechanical_work_j), "mechanical work", "J")
             }
-            Objective::PeakPower => (Some(best.peak_power_w), Some(mine.peak_power_w), "peak power"),
-            Objective::Energy => (best.electrical_energy_j, mine.electrical_energy_j, "electrical energy"),
-            Objective::MotorMass => (best.motor_mass_kg, mine.motor_mass_kg, "motor mass"),
+            Objective::PeakPower => (Some(best.peak_power_w), Some(mine.peak_power_w), "peak power", "W"),
+            Objective::Energy => (best.electrical_energy_j, mine.electrical_energy_j, "electrical energy", "J"),
+            Objective::MotorMass => (best.motor_mass_kg, mine.motor_mass_kg, "motor mass", "kg"),
         };
         t += &format!("\nthe file's order ({}) ranks {} of {}", own.join(" "), k + 1, found.ranking.len());
         t += &match (b, m) {
             (Some(b), Some(m)) if m > 0.0 => {
-                format!("; the best saves {} ({:.1} %) of its {what}\n", fmt(m - b), 100.0 * (m - b) / m)
+                format!("; the best saves {} {unit} ({:.1} %) of its {what}\n", fmt(m - b), 100.0 * (m - b) / m)
             }
             _ => "\n".into(),
         };
