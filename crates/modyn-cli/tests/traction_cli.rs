@@ -31,7 +31,7 @@ fn vertical_row_equals_the_librarys() {
         &TractionRobot::from_vehicle(&v),
         &setup.conditions(),
         &v.wall_press.unwrap(),
-        setup.max_wheel_torque_nm,
+        setup.max_wheel_torque_nm(),
         90.0,
     )
     .unwrap();
@@ -73,8 +73,10 @@ fn flags_override_the_model() {
         "0.5",
         "--driven",
         "base",
-        "--max-wheel-torque-nm",
-        "1.5",
+        "--max-motor-torque-nm",
+        "3.0",
+        "--wheels-per-motor",
+        "2",
         "--format",
         "json",
     ]);
@@ -172,8 +174,10 @@ fn missing_tables_and_chain_models_are_refused_clearly() {
         "0.5",
         "--rolling-resistance",
         "0.05",
-        "--max-wheel-torque-nm",
+        "--max-motor-torque-nm",
         "3.92",
+        "--wheels-per-motor",
+        "2",
         "--format",
         "json",
     ]);

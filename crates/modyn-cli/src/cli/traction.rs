@@ -59,10 +59,13 @@ pub struct Flags {
     /// Which wheels drive (overrides `[traction]`; default all).
     #[arg(long, value_enum)]
     pub driven: Option<Driven>,
-    /// Motor torque per driven wheel τ_max [N·m], >= 0, `inf` for friction only (overrides
-    /// `[traction]`).
+    /// Torque of one wheel motor τ_max [N·m], >= 0, `inf` for friction only (overrides
+    /// `[traction]`); each wheel it turns gets an equal share.
     #[arg(long, allow_negative_numbers = true)]
-    pub max_wheel_torque_nm: Option<f64>,
+    pub max_motor_torque_nm: Option<f64>,
+    /// How many wheels one motor turns, >= 1 (overrides `[traction]`).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub wheels_per_motor: Option<u32>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = TextOrJson::Text)]
     pub format: TextOrJson,
@@ -73,7 +76,7 @@ const FLAG_OF_FIELD: [(&str, &str); 6] = [
     ("friction_coefficient", "--friction"),
     ("rolling_resistance_coefficient", "--rolling-resistance"),
     ("acceleration_m_s2", "--acceleration-m-s2"),
-    ("max_wheel_torque_nm", "--max-wheel-torque-nm"),
+    ("max_wheel_torque_nm", "--max-motor-torque-nm"),
     ("incline_deg", "--incline-deg"),
     ("step_deg", "--step-deg"),
 ];
@@ -118,7 +121,8 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
         rolling_resistance_coefficient: flags.rolling_resistance,
         acceleration_m_s2: flags.acceleration_m_s2,
         driven: flags.driven.map(DrivenWheels::from),
-        max_wheel_torque_nm: flags.max_wheel_torque_nm,
+        max_motor_torque_nm: flags.max_motor_torque_nm,
+        wheels_per_motor: flags.wheels_per_motor,
     };
     let inputs = TractionInputs::with_overrides(&vehicle, &overrides)
         .map_err(|e| UserError(format!("{}: {e}", model_path.display())))?;

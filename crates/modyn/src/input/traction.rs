@@ -29,7 +29,8 @@ pub(crate) struct TractionFile {
     rolling_resistance_coefficient: Spanned<f64>,
     acceleration_m_s2: Option<Spanned<f64>>,
     driven: Option<Spanned<String>>,
-    max_wheel_torque_nm: Spanned<f64>,
+    max_motor_torque_nm: Spanned<f64>,
+    wheels_per_motor: Spanned<i64>,
 }
 
 /// A finite number for which `ok` holds; otherwise an error expecting `expected`.
@@ -95,7 +96,12 @@ pub(crate) fn wall_press(source: &SourceFile, file: &WallPressFile) -> Result<Wa
 }
 
 /// Validates `[traction]`.
-pub(crate) fn traction(source: &SourceFile, file: &TractionFile) -> Result<TractionSetup, InputError> {
+/// Validates `[traction]` for a vehicle with `wheels_per_leg` wheels on each leg.
+pub(crate) fn traction(
+    source: &SourceFile,
+    file: &TractionFile,
+    wheels_per_leg: u32,
+) -> Result<TractionSetup, InputError> {
     let key = |field: &str| format!("traction.{field}");
     let driven = match &file.driven {
         None => DrivenWheels::All,
@@ -130,14 +136,33 @@ pub(crate) fn traction(source: &SourceFile, file: &TractionFile) -> Result<Tract
             )?,
         },
         driven,
-        max_wheel_torque_nm: checked(
+        max_motor_torque_nm: checked(
             source,
-            &key("max_wheel_torque_nm"),
-            "torque [N·m] per driven wheel",
-            &file.max_wheel_torque_nm,
+            &key("max_motor_torque_nm"),
+            "torque [N·m] of one wheel motor",
+            &file.max_motor_torque_nm,
             Expect::Positive,
         )?,
+        wheels_per_motor: wheels_per_motor(source, &file.wheels_per_motor, wheels_per_leg)?,
     })
+}
+
+/// How many wheels a motor turns: 1 up to the wheels of one leg, dividing them (a motor turns
+/// wheels of one leg only: the legs press differently, and a shaft does not cross them).
+fn wheels_per_motor(source: &SourceFile, value: &Spanned<i64>, wheels_per_leg: u32) -> Result<u32, InputError> {
+    let n = *value.get_ref();
+    match u32::try_from(n) {
+        Ok(n) if n >= 1 && wheels_per_leg % n == 0 => Ok(n),
+        _ => Err(source.value_error(
+            value.span(),
+            "traction.wheels_per_motor",
+            format!(
+                "expected how many wheels one motor turns: a whole number from 1 to the {wheels_per_leg} wheels of a \
+                 leg that divides them (wheels.count_per_module = {} on two legs)",
+                2 * wheels_per_leg
+            ),
+        )),
+    }
 }
 
 #[cfg(test)]
@@ -175,7 +200,8 @@ mod tests {
                 rolling_resistance_coefficient: 0.05,
                 acceleration_m_s2: 0.0,
                 driven: DrivenWheels::All,
-                max_wheel_torque_nm: 3.92,
+                max_motor_torque_nm: 3.92,
+                wheels_per_motor: 2,
             })
         );
     }
@@ -231,7 +257,9 @@ mod tests {
             ),
             ("acceleration_m_s2 = 0.0", "acceleration_m_s2 = -1.0", "traction.acceleration_m_s2", "non-negative"),
             ("driven = \"all\"", "driven = \"front\"", "traction.driven", "\"all\", \"base\", \"trailer\""),
-            ("max_wheel_torque_nm = 3.92", "max_wheel_torque_nm = 0.0", "traction.max_wheel_torque_nm", "positive"),
+            ("max_motor_torque_nm = 3.92", "max_motor_torque_nm = 0.0", "traction.max_motor_torque_nm", "positive"),
+            ("wheels_per_motor = 2", "wheels_per_motor = 3", "traction.wheels_per_motor", "divides them"),
+            ("wheels_per_motor = 2", "wheels_per_motor = 0", "traction.wheels_per_motor", "from 1 to the 2 wheels"),
         ];
         for (from, to, key, expected) in cases {
             let err = parse_shipped_with(from, to).unwrap_err();

@@ -101,7 +101,7 @@ pub(crate) fn parse(source: &SourceFile) -> Result<(Vehicle, Vec<Warning>), Inpu
         wheels,
         wheel_energy: file.wheel_energy.unwrap_or(WheelEnergy::Inertia),
         wall_press: file.wall_press.as_ref().map(|w| wall_press(source, w)).transpose()?,
-        traction: file.traction.as_ref().map(|t| traction(source, t)).transpose()?,
+        traction: file.traction.as_ref().map(|t| traction(source, t, (count as u32 / 2).max(1))).transpose()?,
     };
     Ok((vehicle, warnings))
 }

@@ -65,6 +65,16 @@ pub struct TractionSetup {
     pub acceleration_m_s2: f64,
     /// Which wheels drive.
     pub driven: DrivenWheels,
-    /// The most torque a motor puts on one driven wheel, > 0 [N·m].
-    pub max_wheel_torque_nm: f64,
+    /// The most torque one wheel motor gives, > 0 [N·m].
+    pub max_motor_torque_nm: f64,
+    /// How many wheels one motor turns (the wheels of one leg share a shaft, section 5.1), ≥ 1.
+    pub wheels_per_motor: u32,
+}
+
+impl TractionSetup {
+    /// The most torque a driven wheel gets: its motor's, split equally between the wheels it
+    /// turns (they sit on one leg, so they press the wall equally and grip alike) [N·m].
+    pub fn max_wheel_torque_nm(&self) -> f64 {
+        self.max_motor_torque_nm / f64::from(self.wheels_per_motor)
+    }
 }

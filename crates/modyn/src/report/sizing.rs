@@ -167,10 +167,22 @@ pub fn chain_text(chain: &Chain, sizing: &ChainSizing) -> String {
 
 /// `modyn size` of a vehicle as text.
 pub fn wheel_motor_text(w: &WheelMotorSizing) -> String {
+    let press = match w.press {
+        crate::sizing::wheel_motor::PressUsed::Model => "the model's press",
+        crate::sizing::wheel_motor::PressUsed::LeastThatHolds => "the least press that holds (the model's slips)",
+    };
     let mut t = format!(
-        "wheel motor of `{}`: {:.4} N·m per driven wheel holds it in a vertical pipe at the least press ({:.2} N \
-         per leg); no speed requirement (none given)\n  torque safety factor {}\n",
-        w.model, w.wheel_torque_nm, w.press_force_per_leg_n, w.selection.limits.safety_factor
+        "wheel motor of `{}`, per motor (one turns {} wheels): {:.4} N·m RMS climbing a vertical pipe, {:.4} N·m \
+         peak accelerating at {} m/s² ({:.4} N·m per wheel, {press}: {:.2} N per leg); no speed requirement \
+         (none given)\n  torque safety factor {}\n",
+        w.model,
+        w.wheels_per_motor,
+        w.motor_rms_torque_nm,
+        w.motor_peak_torque_nm,
+        w.acceleration_m_s2,
+        w.wheel_torque_nm,
+        w.press_force_per_leg_n,
+        w.selection.limits.safety_factor
     );
     t += &choice_text(&w.selection);
     t
@@ -181,8 +193,13 @@ pub fn wheel_motor_json(w: &WheelMotorSizing) -> Value {
     json!({
         "model": w.model,
         "shortfalls": w.shortfalls(),
+        "wheels_per_motor": w.wheels_per_motor,
         "wheel_torque_nm": w.wheel_torque_nm,
+        "motor_rms_torque_nm": w.motor_rms_torque_nm,
+        "motor_peak_torque_nm": w.motor_peak_torque_nm,
+        "acceleration_m_s2": w.acceleration_m_s2,
         "press_force_per_leg_n": w.press_force_per_leg_n,
+        "press": w.press,
         "selected_motor": w.selection.best().ok().map(|c| c.motor.name.clone()),
         "selection": selection_json(&w.selection),
     })

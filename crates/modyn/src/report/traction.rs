@@ -244,7 +244,8 @@ pub fn section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportError> {
     md += &format!(
         "Model `{}`: m = {} kg (m_b = {} kg, m_t = {} kg, wheels included), r = {} m, {} wheels per module \
          (two legs, upper and lower). Assumed (the model's `[traction]`): μ = {}, C_rr = {}, a = {} m/s², \
-         driven: {}, τ_max = {} N·m per driven wheel (the 40 kg·cm Waveshare servo of section 2.3.1). Wall press \
+         driven: {}, τ_max = {} N·m per driven wheel (the 40 kg·cm Waveshare servo of section 2.3.1 over the {} \
+         wheels it turns). Wall press \
          (the model's `[wall_press]`, placeholders: the paper gives no geometry): k = {} N/m, x = {} m, \
          L1 = {} m, L2 = {} m, α = {:.4}°, β = {:.4}°, μ_s = {}; c = {} (modyn's, normal to the wall; the paper's c \
          lacks 1/cos α). Each module carries its own weight; the press holds it between its legs. The model, its \
@@ -260,6 +261,7 @@ pub fn section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportError> {
         c.acceleration_m_s2,
         c.driven.name(),
         table.max_wheel_torque_nm,
+        inputs.wheels_per_motor,
         p.spring_stiffness_n_per_m,
         p.spring_compression_m,
         p.pivot_to_rod_joint_m,
@@ -275,19 +277,20 @@ pub fn section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportError> {
     md += &format!("\n{LEGEND}\n\n{}\n\n", steepest_sentence(&table));
     let vertical = table.rows.last().expect("the table ends at 90°");
     md += &format!("{}\n\n", vertical_pipe_sentences(vertical));
-    if let Some(torque) = vertical.min_press_wheel_torque_nm {
-        md += &wheel_motor_sentence(torque, &crate::input::builtin::catalogue())?;
+    if vertical.min_press_wheel_torque_nm.is_some() {
+        md += &wheel_motor_sentence(vehicle, &crate::input::builtin::catalogue())?;
     }
     md += "![traction.svg](traction.svg)\n\nEvery 5°: [traction.csv](traction.csv).\n\n";
     Ok(md)
 }
 
-/// The report's sentence on the wheel motor for the vertical pipe, with the default limits, and
-/// how the paper's own servo fares.
-fn wheel_motor_sentence(torque_nm: f64, catalogue: &Catalogue) -> Result<String, ReportError> {
+/// The report's sentence on the wheel motor for a vertical climb, per motor, with the default
+/// limits, and how the paper's own servo fares.
+fn wheel_motor_sentence(vehicle: &Vehicle, catalogue: &Catalogue) -> Result<String, ReportError> {
     let limits = Limits::default();
-    let sel = crate::sizing::wheel_motor::selection(torque_nm, catalogue, &limits)
+    let w = crate::sizing::wheel_motor::size_wheel_motor(vehicle, catalogue, &limits)
         .map_err(|e| ReportError::Task(e.to_string()))?;
+    let sel = &w.selection;
     let best = match sel.best() {
         Ok(c) => format!("the lightest that passes every check is `{}`", c.motor.name),
         Err(no) => no.to_string(),
@@ -301,8 +304,18 @@ fn wheel_motor_sentence(torque_nm: f64, catalogue: &Catalogue) -> Result<String,
         .map(|c| format!("; the paper's Waveshare 40 kg·cm servo: {:?}", c.fit()))
         .unwrap_or_default();
     Ok(format!(
-        "**Wheel motor** for the vertical pipe ({torque_nm:.3} N·m per wheel held, safety factor {}; no speed \
-         requirement, as the paper gives no design speed): {best}{paper}.\n\n",
+        "**Wheel motor** for a vertical climb, per motor (one turns {} wheels): {:.3} N·m RMS, {:.3} N·m peak \
+         ({:.3} N·m per wheel, with {} press of {:.2} N per leg; safety factor {}; no speed requirement, as the \
+         paper gives no design speed): {best}{paper}.\n\n",
+        w.wheels_per_motor,
+        w.motor_rms_torque_nm,
+        w.motor_peak_torque_nm,
+        w.wheel_torque_nm,
+        match w.press {
+            crate::sizing::wheel_motor::PressUsed::Model => "the model's",
+            crate::sizing::wheel_motor::PressUsed::LeastThatHolds => "the least",
+        },
+        w.press_force_per_leg_n,
         limits.safety_factor
     ))
 }

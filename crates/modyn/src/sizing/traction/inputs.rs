@@ -19,8 +19,10 @@ pub struct TractionOverrides {
     pub acceleration_m_s2: Option<f64>,
     /// Which wheels drive.
     pub driven: Option<DrivenWheels>,
-    /// τ_max per driven wheel [N·m].
-    pub max_wheel_torque_nm: Option<f64>,
+    /// τ_max of one wheel motor [N·m].
+    pub max_motor_torque_nm: Option<f64>,
+    /// Wheels one motor turns.
+    pub wheels_per_motor: Option<u32>,
 }
 
 /// A table the traction calculation needs and the vehicle lacks.
@@ -36,8 +38,9 @@ pub enum MissingTable {
     /// No `[traction]` and not all of μ, C_rr and τ_max overridden.
     #[error(
         "no `[traction]` table; add one with friction_coefficient, rolling_resistance_coefficient and \
-         max_wheel_torque_nm (optional: acceleration_m_s2, driven; docs/model-format.md, \"Wall press and \
-         traction\"), or give --friction, --rolling-resistance and --max-wheel-torque-nm"
+         max_motor_torque_nm, wheels_per_motor (optional: acceleration_m_s2, driven; docs/model-format.md, \
+         \"Wall press and traction\"), or give --friction, --rolling-resistance, --max-motor-torque-nm and \
+         --wheels-per-motor"
     )]
     Traction,
 }
@@ -51,8 +54,10 @@ pub struct TractionInputs {
     pub conditions: TractionConditions,
     /// One leg's wall press.
     pub wall_press: WallPress,
-    /// Motor torque available per driven wheel [N·m].
+    /// Motor torque available per driven wheel: a motor's, over the wheels it turns [N·m].
     pub max_wheel_torque_nm: f64,
+    /// Wheels one motor turns.
+    pub wheels_per_motor: u32,
 }
 
 impl TractionInputs {
@@ -71,7 +76,8 @@ impl TractionInputs {
             robot: TractionRobot::from_vehicle(vehicle),
             conditions: setup.conditions(),
             wall_press,
-            max_wheel_torque_nm: setup.max_wheel_torque_nm,
+            max_wheel_torque_nm: setup.max_wheel_torque_nm(),
+            wheels_per_motor: setup.wheels_per_motor,
         })
     }
 
@@ -83,8 +89,10 @@ impl TractionInputs {
         let (o, file) = (overrides, vehicle.traction);
         let friction = o.friction_coefficient.or(file.map(|s| s.friction_coefficient));
         let rolling = o.rolling_resistance_coefficient.or(file.map(|s| s.rolling_resistance_coefficient));
-        let torque = o.max_wheel_torque_nm.or(file.map(|s| s.max_wheel_torque_nm));
-        let (Some(friction), Some(rolling), Some(torque)) = (friction, rolling, torque) else {
+        let torque = o.max_motor_torque_nm.or(file.map(|s| s.max_motor_torque_nm));
+        let per_motor = o.wheels_per_motor.or(file.map(|s| s.wheels_per_motor));
+        let (Some(friction), Some(rolling), Some(torque), Some(per_motor)) = (friction, rolling, torque, per_motor)
+        else {
             return Err(MissingTable::Traction);
         };
         let setup = TractionSetup {
@@ -92,13 +100,15 @@ impl TractionInputs {
             rolling_resistance_coefficient: rolling,
             acceleration_m_s2: o.acceleration_m_s2.or(file.map(|s| s.acceleration_m_s2)).unwrap_or(0.0),
             driven: o.driven.or(file.map(|s| s.driven)).unwrap_or(DrivenWheels::All),
-            max_wheel_torque_nm: torque,
+            max_motor_torque_nm: torque,
+            wheels_per_motor: per_motor,
         };
         Ok(TractionInputs {
             robot: TractionRobot::from_vehicle(vehicle),
             conditions: setup.conditions(),
             wall_press,
-            max_wheel_torque_nm: torque,
+            max_wheel_torque_nm: setup.max_wheel_torque_nm(),
+            wheels_per_motor: per_motor,
         })
     }
 
