@@ -53,9 +53,9 @@ fn vertical_row_equals_the_librarys() {
     }
     assert_eq!(doc["vertical_pipe"]["paper_wheel_torque_nm"].as_f64(), Some(2.0));
     assert!(doc["rows"].is_null());
-    assert_eq!(doc["limited_by"].as_str(), Some("slip"));
-    let steepest = doc["steepest_incline_deg"].as_f64().unwrap();
-    assert!(steepest > 0.0 && steepest < 90.0, "{steepest}");
+    // the designed press holds the robot in a vertical pipe
+    assert_eq!(doc["limited_by"], serde_json::Value::Null);
+    assert_eq!(doc["steepest_incline_deg"].as_f64(), Some(90.0));
 }
 
 #[test]
@@ -131,13 +131,14 @@ fn bad_model_tables_are_refused_with_file_line_and_key() {
         ("angle", "arm_angle_deg = 30.0", "arm_angle_deg = 95.0", "wall_press.arm_angle_deg"),
         (
             "stiffness",
-            "spring_stiffness_n_per_m = 4000.0",
+            "spring_stiffness_n_per_m = 7889.0",
             "spring_stiffness_n_per_m = -1.0",
             "wall_press.spring_stiffness_n_per_m",
         ),
         ("mu", "friction_coefficient = 0.5", "friction_coefficient = -0.5", "traction.friction_coefficient"),
         ("driven", "driven = \"all\"", "driven = \"front\"", "traction.driven"),
         ("unknown", "[traction]", "[traction]\nfriction = 0.5", "traction.friction"),
+        ("lead", "lead_screw_lead_m = 0.002", "lead_screw_lead_m = 0.0", "press_design.lead_screw_lead_m"),
     ];
     for (name, from, to, key) in cases {
         let text = good.replacen(from, to, 1);
@@ -186,4 +187,30 @@ fn missing_tables_and_chain_models_are_refused_clearly() {
     let o = modyn(&["traction", "models/pendulum.toml"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("serial chain") && stderr(&o).contains("center-articulated"), "{}", stderr(&o));
+}
+
+/// `modyn design-press`: the shipped model's spring is the design for 390 … 410 mm (its file
+/// says so: k and x at 400 mm agree with the design to the digits written), the design holds
+/// with the margin in the largest pipe, an impossible margin exits 3 and a bad range names the
+/// flag.
+#[test]
+fn design_press_designs_the_shipped_spring() {
+    let doc = json(&["design-press", MODEL, "--pipe-diameter-mm", "390:410", "--format", "json"]);
+    let v = builtin::articulated_inspection();
+    let press = v.wall_press.unwrap();
+    let k = doc["spring_stiffness_n_per_m"].as_f64().unwrap();
+    let x = doc["design_pipe_compression_m"].as_f64().unwrap();
+    assert!((k - press.spring_stiffness_n_per_m).abs() < 0.5, "{k}");
+    assert!((x - press.spring_compression_m).abs() < 5e-5, "{x}");
+    let points = doc["points"].as_array().unwrap();
+    assert!((points.last().unwrap()["least_slip_margin"].as_f64().unwrap() - 1.3).abs() < 1e-9);
+    assert_eq!(doc["press_motor"]["passes"].as_bool(), Some(true));
+    let o = modyn(&["design-press", MODEL, "--pipe-diameter-mm", "390:410", "--margin", "5"]);
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    assert!(stderr(&o).contains("wheels take at most"), "{}", stderr(&o));
+    let o = modyn(&["design-press", MODEL, "--pipe-diameter-mm", "410"]);
+    assert_ne!(o.status.code(), Some(0));
+    assert!(stderr(&o).contains("expected MIN:MAX"), "{}", stderr(&o));
+    let o = modyn(&["design-press", "models/pendulum.toml", "--pipe-diameter-mm", "390:410"]);
+    assert!(stderr(&o).contains("serial chain"), "{}", stderr(&o));
 }

@@ -7,6 +7,7 @@
 
 mod arrange;
 mod check;
+mod design_press;
 mod eom;
 mod errors;
 mod inverse;
@@ -49,8 +50,13 @@ pub enum Command {
     /// Wheel traction and wall press of the center-articulated vehicle in a pipe inclined at γ
     /// (seed 001, section 3.3): the least press force per leg, the torque per driven wheel, and
     /// the steepest climbable inclination. Needs the model's `[wall_press]` table and its
-    /// `[traction]` table (or the flags --friction, --rolling-resistance, --max-wheel-torque-nm).
+    /// `[traction]` table (or the flags --friction, --rolling-resistance, --max-motor-torque-nm,
+    /// --wheels-per-motor).
     Traction(traction::Args),
+    /// Design the wall press for a range of pipes (seed 001): spring stiffness, preload and
+    /// lead-screw travel so that the robot holds in the largest pipe and no wheel is overloaded;
+    /// the margins across the range and the press motor's check. Exits 3 when none can.
+    DesignPress(design_press::Args),
     /// Rank every order of a chain's modules (its `[arrangement]` rules allowing) by the energy
     /// its drives spend along a task.
     Arrange(arrange::Args),
@@ -68,6 +74,7 @@ impl Command {
             Command::Inverse(a) => a.format == inverse::Format::Json,
             Command::Size(a) => a.format == TextOrJson::Json,
             Command::Traction(a) => a.flags.format == TextOrJson::Json,
+            Command::DesignPress(a) => a.format == TextOrJson::Json,
             Command::Arrange(a) => a.format == TextOrJson::Json,
             Command::Report(_) => false,
         }
@@ -107,6 +114,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Command::Inverse(a) => inverse::run(&a),
         Command::Size(a) => size::run(&a),
         Command::Traction(a) => traction::run(&a),
+        Command::DesignPress(a) => design_press::run(&a),
         Command::Arrange(a) => arrange::run(&a),
         Command::Report(a) => report::run(&a),
     }

@@ -1,10 +1,10 @@
 //! `modyn traction MODEL [--incline-deg DEG] [--step-deg S] [--friction MU]
 //! [--rolling-resistance CRR] [--acceleration-m-s2 A] [--driven all|base|trailer]
-//! [--max-wheel-torque-nm T] [--format text|json]`.
+//! [--max-motor-torque-nm T] [--wheels-per-motor N] [--format text|json]`.
 //!
 //! The model must be a center-articulated vehicle with a `[wall_press]` table. The `[traction]`
 //! table gives μ, C_rr, a, the driven wheels and τ_max; each flag overrides its value, and without
-//! the table the flags `--friction`, `--rolling-resistance` and `--max-wheel-torque-nm` must all
+//! the table the flags `--friction`, `--rolling-resistance` and `--max-motor-torque-nm`, `--wheels-per-motor` must all
 //! be given (a = 0 and all wheels driven unless the flags say otherwise). No fallback to assumed
 //! values: a missing table is an error that says what to add.
 

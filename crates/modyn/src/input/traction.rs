@@ -6,7 +6,7 @@ use toml::Spanned;
 
 use super::source::{InputError, SourceFile};
 use super::values::{Expect, checked};
-use crate::model::{DrivenWheels, TractionSetup, WallPress};
+use crate::model::{DrivenWheels, PressDesignSetup, TractionSetup, WallPress};
 
 /// `[wall_press]` as written.
 #[derive(Deserialize)]
@@ -31,6 +31,44 @@ pub(crate) struct TractionFile {
     driven: Option<Spanned<String>>,
     max_motor_torque_nm: Spanned<f64>,
     wheels_per_motor: Spanned<i64>,
+}
+
+/// `[press_design]` as written.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct PressDesignFile {
+    pipe_diameter_mm: Spanned<f64>,
+    max_normal_force_per_wheel_n: Spanned<f64>,
+    lead_screw_lead_m: Spanned<f64>,
+    lead_screw_efficiency: Spanned<f64>,
+    press_motor_torque_nm: Option<Spanned<f64>>,
+}
+
+/// Validates `[press_design]`.
+pub(crate) fn press_design(source: &SourceFile, file: &PressDesignFile) -> Result<PressDesignSetup, InputError> {
+    let key = |field: &str| format!("press_design.{field}");
+    let positive = |field: &str, what: &str, v: &Spanned<f64>| checked(source, &key(field), what, v, Expect::Positive);
+    Ok(PressDesignSetup {
+        pipe_diameter_m: positive("pipe_diameter_mm", "pipe diameter [mm]", &file.pipe_diameter_mm)? * 1e-3,
+        max_normal_force_per_wheel_n: positive(
+            "max_normal_force_per_wheel_n",
+            "force [N] one wheel may take",
+            &file.max_normal_force_per_wheel_n,
+        )?,
+        lead_screw_lead_m: positive("lead_screw_lead_m", "lead [m] per turn", &file.lead_screw_lead_m)?,
+        lead_screw_efficiency: bounded(
+            source,
+            &key("lead_screw_efficiency"),
+            &file.lead_screw_efficiency,
+            |v| v > 0.0 && v <= 1.0,
+            "an efficiency 0 < η <= 1",
+        )?,
+        press_motor_torque_nm: file
+            .press_motor_torque_nm
+            .as_ref()
+            .map(|v| positive("press_motor_torque_nm", "torque [N·m]", v))
+            .transpose()?,
+    })
 }
 
 /// A finite number for which `ok` holds; otherwise an error expecting `expected`.
@@ -152,7 +190,7 @@ pub(crate) fn traction(
 fn wheels_per_motor(source: &SourceFile, value: &Spanned<i64>, wheels_per_leg: u32) -> Result<u32, InputError> {
     let n = *value.get_ref();
     match u32::try_from(n) {
-        Ok(n) if n >= 1 && wheels_per_leg % n == 0 => Ok(n),
+        Ok(n) if n >= 1 && wheels_per_leg.is_multiple_of(n) => Ok(n),
         _ => Err(source.value_error(
             value.span(),
             "traction.wheels_per_motor",

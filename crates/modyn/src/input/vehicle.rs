@@ -4,7 +4,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::source::{InputError, SourceFile, Warning};
-use super::traction::{TractionFile, WallPressFile, traction, wall_press};
+use super::traction::{PressDesignFile, TractionFile, WallPressFile, press_design, traction, wall_press};
 use super::values::{Expect, checked, file_stem};
 use crate::model::{Module, Vehicle, WheelEnergy, Wheels};
 
@@ -22,6 +22,7 @@ struct VehicleFile {
     wheels: WheelsFile,
     wall_press: Option<WallPressFile>,
     traction: Option<TractionFile>,
+    press_design: Option<PressDesignFile>,
 }
 
 #[derive(Deserialize)]
@@ -102,6 +103,7 @@ pub(crate) fn parse(source: &SourceFile) -> Result<(Vehicle, Vec<Warning>), Inpu
         wheel_energy: file.wheel_energy.unwrap_or(WheelEnergy::Inertia),
         wall_press: file.wall_press.as_ref().map(|w| wall_press(source, w)).transpose()?,
         traction: file.traction.as_ref().map(|t| traction(source, t, (count as u32 / 2).max(1))).transpose()?,
+        press_design: file.press_design.as_ref().map(|p| press_design(source, p)).transpose()?,
     };
     Ok((vehicle, warnings))
 }

@@ -78,3 +78,19 @@ impl TractionSetup {
         self.max_motor_torque_nm / f64::from(self.wheels_per_motor)
     }
 }
+
+/// What designing the wall press needs beyond its geometry (`[press_design]`,
+/// docs/model-format.md; `modyn design-press`, [`crate::design::press`]).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct PressDesignSetup {
+    /// The pipe diameter at which `[wall_press]`'s angles and compression hold [m].
+    pub pipe_diameter_m: f64,
+    /// The most normal force one wheel (and its leg) may take [N].
+    pub max_normal_force_per_wheel_n: f64,
+    /// Lead of the press's lead screw: seat travel per turn [m].
+    pub lead_screw_lead_m: f64,
+    /// Efficiency of the lead screw, turning torque into seat force, 0 < η ≤ 1 [1].
+    pub lead_screw_efficiency: f64,
+    /// Torque of the motor that turns the press's lead screw, if known [N·m].
+    pub press_motor_torque_nm: Option<f64>,
+}

@@ -8,6 +8,7 @@ pub mod inverse;
 pub mod paper000;
 pub mod paper000_eom;
 pub mod plot;
+pub mod press;
 pub mod run;
 pub mod sizing;
 pub mod table;

@@ -51,7 +51,8 @@ pub fn vertical_pipe_sentences(vertical: &TractionRow) -> String {
     let this = match (vertical.min_press_force_per_leg_n, vertical.min_press_wheel_torque_nm) {
         (Some(f), Some(t)) => format!(
             "Vertical pipe (γ = 90°), at the least press that holds the robot ({} N per leg): {} N·m per driven \
-             wheel for this model and these conditions.",
+             wheel for this model and these conditions (a motor turning several wheels carries their sum: \
+             `modyn size`).",
             fmt(f),
             fmt(t)
         ),
