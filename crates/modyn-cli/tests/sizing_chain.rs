@@ -218,18 +218,30 @@ fn size_refuses_what_it_cannot_size() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("--safety-factor 0.5"));
 }
 
+/// The vehicle's wheel motor, per motor: in a vertical pipe the weight is all along the axis,
+/// each of the 8 wheels presses the wall with F/2 of its leg's press F = c k x (so ΣN = 4F),
+/// and the required traction m g + C_rr ΣN is shared by the 8 driven wheels; one motor turns
+/// 2 of them: T_motor = 2 r (m g + 4 C_rr F) / 8 (closed form; 1e-12 for the rounding of c).
 #[test]
-fn size_on_the_vehicle_picks_a_wheel_motor_for_the_vertical_pipe() {
+fn size_on_the_vehicle_picks_a_motor_for_two_wheels_in_the_vertical_pipe() {
     let out = modyn(&["size", "models/articulated-inspection.toml", "--format", "json"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    // the torque is the traction calculation's at 90°, the least press (computed here too)
     let vehicle = builtin::articulated_inspection();
-    let inputs = modyn::sizing::traction::TractionInputs::from_vehicle(&vehicle).unwrap();
-    let torque = inputs.row(90.0).unwrap().min_press_wheel_torque_nm.unwrap();
-    assert!(rel(v["wheel_torque_nm"].as_f64().unwrap(), torque) < 1e-15);
+    let (press, traction) = (vehicle.wall_press.unwrap(), vehicle.traction.unwrap());
+    let f = press.press_force_n();
+    let m = vehicle.base.mass_kg + vehicle.trailer.mass_kg;
+    let weight = m * modyn::sizing::traction::STANDARD_GRAVITY_M_S2;
+    let motor = 2.0 * vehicle.wheels.radius_m * (weight + 4.0 * traction.rolling_resistance_coefficient * f) / 8.0;
+    assert_eq!(v["wheels_per_motor"].as_u64(), Some(2));
+    assert_eq!(v["press"].as_str(), Some("model"));
+    assert!(rel(v["motor_rms_torque_nm"].as_f64().unwrap(), motor) < 1e-12, "{} vs {motor}", v["motor_rms_torque_nm"]);
+    assert!(rel(v["wheel_torque_nm"].as_f64().unwrap(), motor / 2.0) < 1e-12);
+    // the per-wheel sizing chose the STS3046 (1.30 N·m continuous): per motor it is too weak
+    let sts = v["selection"]["rejected"].as_array().unwrap().iter().find(|c| c["motor"] == "Feetech STS3046");
+    assert!(sts.is_some(), "{}", v["selection"]);
     let cat = modyn::input::builtin::catalogue();
-    let best = modyn::sizing::wheel_motor::selection(torque, &cat, &Limits::default()).unwrap();
+    let best = modyn::sizing::wheel_motor::selection(motor, motor, &cat, &Limits::default()).unwrap();
     assert_eq!(v["selected_motor"].as_str(), Some(best.best().unwrap().motor.name.as_str()));
 }
 
