@@ -225,8 +225,16 @@ fn size_refuses_what_it_cannot_size() {
 #[test]
 fn size_on_the_vehicle_picks_a_motor_for_two_wheels_in_the_vertical_pipe() {
     let out = modyn(&["size", "models/articulated-inspection.toml", "--format", "json"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    // exit 3: the joint's servos (below) have no catalogue servo shown to fit
+    assert_eq!(out.status.code(), Some(3), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let shortfalls = v["shortfalls"].as_array().unwrap();
+    assert_eq!(shortfalls.len(), 1, "the wheel motor fits: {shortfalls:?}");
+    assert!(shortfalls[0].as_str().unwrap().starts_with("joint servo:"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("joint servo: no catalogue motor is shown"));
+    // the joint: m g d per two servos to hold the module level
+    let mgd = 4.5 * modyn::sizing::traction::STANDARD_GRAVITY_M_S2 * 0.28;
+    assert!(rel(v["joint"]["static_torque_nm"].as_f64().unwrap(), mgd) < 1e-15);
     let vehicle = builtin::articulated_inspection();
     let (press, traction) = (vehicle.wall_press.unwrap(), vehicle.traction.unwrap());
     let f = press.press_force_n();

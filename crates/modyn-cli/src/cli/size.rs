@@ -6,9 +6,10 @@ use std::path::PathBuf;
 use super::{TextOrJson, UserError};
 use modyn::model::{ChainModel, Model};
 use modyn::motion::inverse::inverse;
-use modyn::report::sizing::{chain_json, chain_text, wheel_motor_json, wheel_motor_text};
+use modyn::report::sizing::{chain_json, chain_text, vehicle_shortfalls, wheel_motor_json, wheel_motor_text};
 use modyn::sim::sampling::DEFAULT_SAMPLE_DT_S;
 use modyn::sizing::chain::size_chain;
+use modyn::sizing::joint_pitch::size_joint_pitch;
 use modyn::sizing::selection::Limits;
 use modyn::sizing::wheel_motor::size_wheel_motor;
 
@@ -74,11 +75,12 @@ pub fn run(o: &Args) -> anyhow::Result<()> {
                 return Err(at(&"--task is for serial chains (a motion task per module)").into());
             }
             let sizing = size_wheel_motor(&v, &cat, &limits).map_err(|e| at(&e))?;
+            let joint = size_joint_pitch(&v, &cat, &limits).map_err(|e| at(&e))?;
             let text = match o.format {
-                TextOrJson::Text => wheel_motor_text(&sizing),
-                TextOrJson::Json => modyn::report::table::json_text(&wheel_motor_json(&sizing)),
+                TextOrJson::Text => wheel_motor_text(&sizing, joint.as_ref()),
+                TextOrJson::Json => modyn::report::table::json_text(&wheel_motor_json(&sizing, joint.as_ref())),
             };
-            (text, sizing.shortfalls(), false)
+            (text, vehicle_shortfalls(&sizing, joint.as_ref()), false)
         }
     };
     if nothing {

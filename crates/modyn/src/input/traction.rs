@@ -6,7 +6,7 @@ use toml::Spanned;
 
 use super::source::{InputError, SourceFile};
 use super::values::{Expect, checked};
-use crate::model::{DrivenWheels, PressDesignSetup, TractionSetup, WallPress};
+use crate::model::{DrivenWheels, JointSetup, PressDesignSetup, TractionSetup, WallPress};
 
 /// `[wall_press]` as written.
 #[derive(Deserialize)]
@@ -42,6 +42,40 @@ pub(crate) struct PressDesignFile {
     lead_screw_lead_m: Spanned<f64>,
     lead_screw_efficiency: Spanned<f64>,
     press_motor_torque_nm: Option<Spanned<f64>>,
+}
+
+/// `[joint]` as written.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct JointFile {
+    servos: Spanned<i64>,
+    pitch_swing_deg: Spanned<f64>,
+    pitch_move_s: Spanned<f64>,
+}
+
+/// Validates `[joint]`.
+pub(crate) fn joint(source: &SourceFile, file: &JointFile) -> Result<JointSetup, InputError> {
+    let servos = match u32::try_from(*file.servos.get_ref()) {
+        Ok(n) if n >= 1 => n,
+        _ => {
+            return Err(source.value_error(
+                file.servos.span(),
+                "joint.servos",
+                "expected how many servos drive the joint's pitch together: a whole number >= 1",
+            ));
+        }
+    };
+    Ok(JointSetup {
+        servos,
+        pitch_swing_deg: bounded(
+            source,
+            "joint.pitch_swing_deg",
+            &file.pitch_swing_deg,
+            |v| v > 0.0 && v <= 180.0,
+            "a swing 0 < Δ <= 180 [deg] from level",
+        )?,
+        pitch_move_s: checked(source, "joint.pitch_move_s", "duration [s]", &file.pitch_move_s, Expect::Positive)?,
+    })
 }
 
 /// Validates `[press_design]`.

@@ -4,7 +4,9 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::source::{InputError, SourceFile, Warning};
-use super::traction::{PressDesignFile, TractionFile, WallPressFile, press_design, traction, wall_press};
+use super::traction::{
+    JointFile, PressDesignFile, TractionFile, WallPressFile, joint, press_design, traction, wall_press,
+};
 use super::values::{Expect, checked, file_stem};
 use crate::model::{Module, Vehicle, WheelEnergy, Wheels};
 
@@ -23,6 +25,7 @@ struct VehicleFile {
     wall_press: Option<WallPressFile>,
     traction: Option<TractionFile>,
     press_design: Option<PressDesignFile>,
+    joint: Option<JointFile>,
 }
 
 #[derive(Deserialize)]
@@ -104,6 +107,7 @@ pub(crate) fn parse(source: &SourceFile) -> Result<(Vehicle, Vec<Warning>), Inpu
         wall_press: file.wall_press.as_ref().map(|w| wall_press(source, w)).transpose()?,
         traction: file.traction.as_ref().map(|t| traction(source, t, (count as u32 / 2).max(1))).transpose()?,
         press_design: file.press_design.as_ref().map(|p| press_design(source, p)).transpose()?,
+        joint: file.joint.as_ref().map(|j| joint(source, j)).transpose()?,
     };
     Ok((vehicle, warnings))
 }

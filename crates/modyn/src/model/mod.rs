@@ -11,7 +11,7 @@ pub use chain::{ArrangementRules, Body, Chain, ChainModule, ChainState, JointFri
 pub(crate) use chain_model::Joint;
 pub use chain_model::{ChainModel, ModuleConstants};
 pub use vehicle::{Module, SINGULARITY_MARGIN, Vehicle, WheelEnergy, Wheels};
-pub use wall_press::{DrivenWheels, PressDesignSetup, TractionSetup, WallPress};
+pub use wall_press::{DrivenWheels, JointSetup, PressDesignSetup, TractionSetup, WallPress};
 
 /// A validated robot model.
 #[derive(Debug, Clone, PartialEq)]

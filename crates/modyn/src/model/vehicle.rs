@@ -5,7 +5,7 @@
 //! at `joint_to_axle_m` from the joint (L1 for the base, L2 for the trailer). The wheels do not
 //! slip sideways nor along their rolling direction (eqs 1, 8, 9).
 
-use super::wall_press::{PressDesignSetup, TractionSetup, WallPress};
+use super::wall_press::{JointSetup, PressDesignSetup, TractionSetup, WallPress};
 
 /// Relative distance from the singular configuration L2 + L1 cos θ = 0 below which the
 /// reduced model is refused: there the constraint Jacobian's entries grow like 1 / (L2 + L1 cos θ)
@@ -80,6 +80,8 @@ pub struct Vehicle {
     pub traction: Option<TractionSetup>,
     /// What designing the wall press needs (`[press_design]`), if given.
     pub press_design: Option<PressDesignSetup>,
+    /// The 2-DoF joint's pitch move (`[joint]`), if given, for sizing its servos.
+    pub joint: Option<JointSetup>,
 }
 
 impl Vehicle {

@@ -94,3 +94,15 @@ pub struct PressDesignSetup {
     /// Torque of the motor that turns the press's lead screw, if known [N·m].
     pub press_motor_torque_nm: Option<f64>,
 }
+
+/// The 2-DoF joint's pitch move for sizing its servos (`[joint]`, docs/model-format.md;
+/// [`crate::sizing::joint_pitch`]).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct JointSetup {
+    /// Servos that drive the joint together for pitch (section 5.3: two on bevel gears), ≥ 1.
+    pub servos: u32,
+    /// The swing of one module, from level [deg], 0 < Δ ≤ 180.
+    pub pitch_swing_deg: f64,
+    /// How long the swing takes [s], > 0.
+    pub pitch_move_s: f64,
+}

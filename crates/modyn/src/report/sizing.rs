@@ -17,6 +17,7 @@ use crate::papers::seed000::table1 as paper000;
 use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
 use crate::sizing::catalogue::{Catalogue, Motor, consistency_warnings};
 use crate::sizing::chain::{ChainSizing, DriveDuty, SizingError, screw_axial_force_along, size_chain};
+use crate::sizing::joint_pitch::{JointPitchSizing, PAPER_PEAK_TORQUE_KGCM, against_paper};
 use crate::sizing::selection::{Candidate, Limits, Requirements, Selection, select};
 use crate::sizing::wheel_motor::WheelMotorSizing;
 
@@ -165,8 +166,9 @@ pub fn chain_text(chain: &Chain, sizing: &ChainSizing) -> String {
     t
 }
 
-/// `modyn size` of a vehicle as text.
-pub fn wheel_motor_text(w: &WheelMotorSizing) -> String {
+/// `modyn size` of a vehicle as text: the wheel motor, and the joint's servos if the model has
+/// a `[joint]` table.
+pub fn wheel_motor_text(w: &WheelMotorSizing, joint: Option<&JointPitchSizing>) -> String {
     let press = match w.press {
         crate::sizing::wheel_motor::PressUsed::Model => "the model's press",
         crate::sizing::wheel_motor::PressUsed::LeastThatHolds => "the least press that holds (the model's slips)",
@@ -185,14 +187,53 @@ pub fn wheel_motor_text(w: &WheelMotorSizing) -> String {
         w.selection.limits.safety_factor
     );
     t += &choice_text(&w.selection);
+    if let Some(j) = joint {
+        t += &format!("\n{}\n", joint_sentence(j));
+        t += &choice_text(&j.selection);
+    }
+    if !t.ends_with('\n') {
+        t.push('\n');
+    }
     t
 }
 
+/// The joint servos' load in one sentence, beside the paper's ~60 kg·cm.
+pub fn joint_sentence(j: &JointPitchSizing) -> String {
+    format!(
+        "2-DoF joint servos ({} together): the {} module ({} kg, lever {} m) pitching {}° in {} s from level, \
+         cantilevered from the joint: {:.4} N·m to hold it level, {:.4} N·m peak with the swing's inertia, so \
+         {:.4} N·m = {:.1} kg·cm peak and {:.4} N·m RMS per servo; the paper's ~{} kg·cm per motor (section \
+         2.3.3) is {:.1} % below modyn's",
+        j.setup.servos,
+        j.module,
+        j.mass_kg,
+        j.lever_m,
+        j.setup.pitch_swing_deg,
+        j.setup.pitch_move_s,
+        j.static_torque_nm,
+        j.peak_torque_nm,
+        j.peak_torque_per_servo_nm,
+        j.peak_torque_per_servo_kgcm,
+        j.rms_torque_per_servo_nm,
+        PAPER_PEAK_TORQUE_KGCM,
+        100.0 * against_paper(j) / (1.0 + against_paper(j)),
+    )
+}
+
+/// What does not fit on the vehicle, one line each: the wheel motor's and the joint servo's.
+pub fn vehicle_shortfalls(w: &WheelMotorSizing, joint: Option<&JointPitchSizing>) -> Vec<String> {
+    let mut out = w.shortfalls();
+    if let Some(Err(e)) = joint.map(|j| j.selection.best()) {
+        out.push(format!("joint servo: {e}"));
+    }
+    out
+}
+
 /// `modyn size --format json` of a vehicle.
-pub fn wheel_motor_json(w: &WheelMotorSizing) -> Value {
+pub fn wheel_motor_json(w: &WheelMotorSizing, joint: Option<&JointPitchSizing>) -> Value {
     json!({
         "model": w.model,
-        "shortfalls": w.shortfalls(),
+        "shortfalls": vehicle_shortfalls(w, joint),
         "wheels_per_motor": w.wheels_per_motor,
         "wheel_torque_nm": w.wheel_torque_nm,
         "motor_rms_torque_nm": w.motor_rms_torque_nm,
@@ -202,6 +243,23 @@ pub fn wheel_motor_json(w: &WheelMotorSizing) -> Value {
         "press": w.press,
         "selected_motor": w.selection.best().ok().map(|c| c.motor.name.clone()),
         "selection": selection_json(&w.selection),
+        "joint": joint.map(|j| json!({
+            "module": j.module,
+            "servos": j.setup.servos,
+            "pitch_swing_deg": j.setup.pitch_swing_deg,
+            "pitch_move_s": j.setup.pitch_move_s,
+            "lever_m": j.lever_m,
+            "inertia_about_joint_kg_m2": j.inertia_about_joint_kg_m2,
+            "static_torque_nm": j.static_torque_nm,
+            "peak_torque_nm": j.peak_torque_nm,
+            "peak_torque_per_servo_nm": j.peak_torque_per_servo_nm,
+            "peak_torque_per_servo_kgcm": j.peak_torque_per_servo_kgcm,
+            "rms_torque_per_servo_nm": j.rms_torque_per_servo_nm,
+            "peak_rate_rad_s": j.peak_rate_rad_s,
+            "paper_peak_torque_per_servo_kgcm": PAPER_PEAK_TORQUE_KGCM,
+            "selected_servo": j.selection.best().ok().map(|c| c.motor.name.clone()),
+            "selection": selection_json(&j.selection),
+        })),
     })
 }
 

@@ -278,8 +278,18 @@ pub fn section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportError> {
     md += &format!("\n{LEGEND}\n\n{}\n\n", steepest_sentence(&table));
     let vertical = table.rows.last().expect("the table ends at 90°");
     md += &format!("{}\n\n", vertical_pipe_sentences(vertical));
+    let catalogue = crate::input::builtin::catalogue();
     if vertical.min_press_wheel_torque_nm.is_some() {
-        md += &wheel_motor_sentence(vehicle, &crate::input::builtin::catalogue())?;
+        md += &wheel_motor_sentence(vehicle, &catalogue)?;
+    }
+    if let Some(j) = crate::sizing::joint_pitch::size_joint_pitch(vehicle, &catalogue, &Limits::default())
+        .map_err(|e| ReportError::Task(e.to_string()))?
+    {
+        let choice = match j.selection.best() {
+            Ok(c) => format!("the lightest servo that passes every check is `{}`", c.motor.name),
+            Err(no) => no.to_string(),
+        };
+        md += &format!("**Joint servos.** {}. From the catalogue: {choice}.\n\n", super::sizing::joint_sentence(&j));
     }
     md += "![traction.svg](traction.svg)\n\nEvery 5°: [traction.csv](traction.csv).\n\n";
     Ok(md)

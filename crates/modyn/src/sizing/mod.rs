@@ -13,6 +13,7 @@ pub mod ball_screw;
 pub mod catalogue;
 pub mod chain;
 pub mod duty;
+pub mod joint_pitch;
 pub mod selection;
 pub mod traction;
 pub mod transmission;
