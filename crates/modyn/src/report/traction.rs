@@ -282,15 +282,7 @@ pub fn section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportError> {
     if vertical.min_press_wheel_torque_nm.is_some() {
         md += &wheel_motor_sentence(vehicle, &catalogue)?;
     }
-    if let Some(j) = crate::sizing::joint_pitch::size_joint_pitch(vehicle, &catalogue, &Limits::default())
-        .map_err(|e| ReportError::Task(e.to_string()))?
-    {
-        let choice = match j.selection.best() {
-            Ok(c) => format!("the lightest servo that passes every check is `{}`", c.motor.name),
-            Err(no) => no.to_string(),
-        };
-        md += &format!("**Joint servos.** {}. From the catalogue: {choice}.\n\n", super::sizing::joint_sentence(&j));
-    }
+
     md += "![traction.svg](traction.svg)\n\nEvery 5°: [traction.csv](traction.csv).\n\n";
     Ok(md)
 }

@@ -90,27 +90,16 @@ pub fn size_joint_pitch<'c>(
     let (mass, d) = (m.mass_kg, m.joint_to_axle_m);
     let j = m.yaw_inertia_kg_m2 + mass * d * d;
     let swing = setup.pitch_swing_deg.to_radians();
-    let motion = Motion {
-        module: module.into(),
-        index: 0,
-        law: Law::Quintic,
-        from: 0.0,
-        to: swing,
-        start_s: 0.0,
-        move_s: setup.pitch_move_s,
-    };
-    let profile = motion.profile();
-    let weight_moment = mass * STANDARD_GRAVITY_M_S2 * d;
     let n = f64::from(setup.servos);
-    let (mut peak, mut sum_sq_dt) = (0.0_f64, 0.0);
+    let torque = pitch_torque_along(vehicle, &setup, module);
+    let peak = torque.iter().fold(0.0_f64, |p, &(_, tau)| p.max(tau.abs()));
     let dt = setup.pitch_move_s / (SAMPLES - 1) as f64;
-    for k in 0..SAMPLES {
-        let s = profile.at(k as f64 * dt);
-        let tau = j * s.qdd + weight_moment * s.q.cos();
-        peak = peak.max(tau.abs());
-        let w = if k == 0 || k == SAMPLES - 1 { 0.5 } else { 1.0 };
-        sum_sq_dt += w * (tau / n).powi(2) * dt;
-    }
+    let sum_sq_dt: f64 = torque
+        .iter()
+        .enumerate()
+        .map(|(k, &(_, tau))| if k == 0 || k == SAMPLES - 1 { 0.5 } else { 1.0 } * (tau / n).powi(2) * dt)
+        .sum();
+    let weight_moment = mass * STANDARD_GRAVITY_M_S2 * d;
     let rms = (sum_sq_dt / setup.pitch_move_s).sqrt();
     let requirements = Requirements {
         peak_torque_nm: peak / n,
@@ -133,6 +122,32 @@ pub fn size_joint_pitch<'c>(
         peak_rate_rad_s: 15.0 * swing / (8.0 * setup.pitch_move_s),
         selection: select(catalogue, &requirements, limits)?,
     }))
+}
+
+/// (t [s], τ [N·m]) about the joint, all servos together, at the move's samples: the pitching
+/// `module`'s m g d cos θ + J θ̈ along the quintic swing of `setup`.
+pub fn pitch_torque_along(vehicle: &Vehicle, setup: &JointSetup, module: &str) -> Vec<(f64, f64)> {
+    let m = if module == "trailer" { &vehicle.trailer } else { &vehicle.base };
+    let (mass, d) = (m.mass_kg, m.joint_to_axle_m);
+    let j = m.yaw_inertia_kg_m2 + mass * d * d;
+    let motion = Motion {
+        module: module.into(),
+        index: 0,
+        law: Law::Quintic,
+        from: 0.0,
+        to: setup.pitch_swing_deg.to_radians(),
+        start_s: 0.0,
+        move_s: setup.pitch_move_s,
+    };
+    let profile = motion.profile();
+    let dt = setup.pitch_move_s / (SAMPLES - 1) as f64;
+    (0..SAMPLES)
+        .map(|k| {
+            let t = k as f64 * dt;
+            let s = profile.at(t);
+            (t, j * s.qdd + mass * STANDARD_GRAVITY_M_S2 * d * s.q.cos())
+        })
+        .collect()
 }
 
 /// The paper's ~60 kg·cm against modyn's peak per servo: (modyn − paper) / paper [1].
