@@ -256,8 +256,8 @@ mod tests {
         assert_eq!(
             v.wall_press,
             Some(WallPress {
-                spring_stiffness_n_per_m: 4000.0,
-                spring_compression_m: 0.02,
+                spring_stiffness_n_per_m: 7889.0,
+                spring_compression_m: 0.0169,
                 pivot_to_rod_joint_m: 0.04,
                 rod_joint_to_wheel_m: 0.06,
                 arm_angle_rad: 30f64.to_radians(),
@@ -298,13 +298,13 @@ mod tests {
             ("arm_angle_deg = 30.0", "arm_angle_deg = 90.0", "wall_press.arm_angle_deg", "0 < α < 90"),
             ("rod_angle_deg = 40.0", "rod_angle_deg = 0.0", "wall_press.rod_angle_deg", "0 < β < 90"),
             (
-                "spring_stiffness_n_per_m = 4000.0",
+                "spring_stiffness_n_per_m = 7889.0",
                 "spring_stiffness_n_per_m = 0.0",
                 "wall_press.spring_stiffness_n_per_m",
                 "positive",
             ),
             (
-                "spring_compression_m = 0.02",
+                "spring_compression_m = 0.0169",
                 "spring_compression_m = -0.02",
                 "wall_press.spring_compression_m",
                 "non-negative",

@@ -247,7 +247,7 @@ pub fn section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportError> {
          (two legs, upper and lower). Assumed (the model's `[traction]`): μ = {}, C_rr = {}, a = {} m/s², \
          driven: {}, τ_max = {} N·m per driven wheel (the 40 kg·cm Waveshare servo of section 2.3.1 over the {} \
          wheels it turns). Wall press \
-         (the model's `[wall_press]`, placeholders: the paper gives no geometry): k = {} N/m, x = {} m, \
+         (the model's `[wall_press]`: assumed geometry, the paper gives none; k and x designed by `modyn design-press`, below): k = {} N/m, x = {} m, \
          L1 = {} m, L2 = {} m, α = {:.4}°, β = {:.4}°, μ_s = {}; c = {} (modyn's, normal to the wall; the paper's c \
          lacks 1/cos α). Each module carries its own weight; the press holds it between its legs. The model, its \
          assumptions and the paper's problems: `src/sizing/traction.rs` and docs/errata.md, E001-10 … E001-13.\n\n",

@@ -1064,7 +1064,7 @@ mod tests {
     /// for the margin's own round-off (~1e-13 N over a slope of ~100 N/rad).
     const TOL_ROOT_RAD: f64 = 1e-12;
 
-    /// The shipped model's placeholder press (k = 4000 N/m, x = 0.02 m, L1 = 0.04 m, L2 = 0.06 m,
+    /// The shipped model's press (k = 7889 N/m, x = 0.0169 m as designed, L1 = 0.04 m, L2 = 0.06 m,
     /// α = 30°, β = 40°, μ_s = 0.1).
     fn press() -> WallPress {
         crate::input::builtin::articulated_inspection().wall_press.expect("the shipped model has one")
@@ -1143,8 +1143,8 @@ mod tests {
     fn press_force_and_compression_are_inverse() {
         let p = press();
         let f = p.press_force_n();
-        assert_relative_eq!(f, p.mechanism_constant() * 4000.0 * 0.02, max_relative = TOL_ARITH);
-        assert_relative_eq!(p.compression_for_press_m(f), 0.02, max_relative = TOL_ARITH);
+        assert_relative_eq!(f, p.mechanism_constant() * 7889.0 * 0.0169, max_relative = TOL_ARITH);
+        assert_relative_eq!(p.compression_for_press_m(f), 0.0169, max_relative = TOL_ARITH);
     }
 
     #[test]
@@ -1512,7 +1512,7 @@ mod tests {
         assert_relative_eq!(vertical.min_press_force_per_leg_n.unwrap(), f, max_relative = TOL_ARITH);
         assert_relative_eq!(
             vertical.min_spring_compression_m.unwrap(),
-            f / (press().mechanism_constant() * 4000.0),
+            f / (press().mechanism_constant() * 7889.0),
             max_relative = TOL_ARITH
         );
         // rows agree with the incline limit: climbs up to γ_max, not beyond
