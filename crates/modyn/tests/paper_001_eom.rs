@@ -6,7 +6,7 @@ use modyn::dynamics::vehicle::{
     self, PHI_B, PHI_T, PSI, THETA, constraint_jacobian, constraint_jacobian_rate, constraint_matrix, eom,
 };
 use modyn::input::builtin;
-use modyn::model::{Vehicle, WheelEnergy};
+use modyn::model::{ConstraintRate, Vehicle, WheelEnergy};
 use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
 
 /// Rounding-level agreement of two routes through ~100 flops on O(1) numbers.
@@ -230,7 +230,7 @@ mod random {
     use super::*;
     use proptest::prelude::*;
 
-    /// A vehicle with random geometry and inertias, either wheel term.
+    /// A vehicle with random geometry and inertias, either wheel term, either J̇.
     fn vehicle() -> impl Strategy<Value = Vehicle> {
         (
             0.05..1.0f64,
@@ -242,13 +242,15 @@ mod random {
             0.0..1.0f64,
             0.0..0.1f64,
             any::<bool>(),
+            any::<bool>(),
         )
-            .prop_map(|(l1, l2, r, mb, mt, ib, it, iw, appendix)| {
+            .prop_map(|(l1, l2, r, mb, mt, ib, it, iw, appendix, printed_rate)| {
                 let mut v = paper();
                 (v.base.joint_to_axle_m, v.trailer.joint_to_axle_m, v.wheels.radius_m) = (l1, l2, r);
                 (v.base.mass_kg, v.trailer.mass_kg) = (mb, mt);
                 (v.base.yaw_inertia_kg_m2, v.trailer.yaw_inertia_kg_m2, v.wheels.axle_inertia_kg_m2) = (ib, it, iw);
                 v.with_wheel_energy(if appendix { WheelEnergy::Appendix } else { WheelEnergy::Inertia })
+                    .with_constraint_rate(if printed_rate { ConstraintRate::Appendix } else { ConstraintRate::Exact })
             })
     }
 

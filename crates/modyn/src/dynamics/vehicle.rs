@@ -22,7 +22,7 @@ use num_dual::{Dual, Dual64, DualNum, DualSVec, jacobian};
 
 use super::constraint::{reduced_coriolis_matrix, reduced_mass_matrix};
 use super::lagrange::{KineticEnergy, coriolis_matrix, mass_matrix};
-use crate::model::Vehicle;
+use crate::model::{ConstraintRate, Vehicle};
 
 /// Names of the full coordinates, in order (eq 17).
 pub const COORDINATES: [&str; 6] = ["x_b", "y_b", "psi_b", "theta", "phi_b", "phi_t"];
@@ -175,6 +175,34 @@ pub fn constraint_jacobian_rate(
     Ok(constraint_jacobian(v, &moving)?.map(|x| x.eps))
 }
 
+/// J̇ as the paper's appendix prints it (seed 001, derivation listing lines 80-87), entry by
+/// entry, with D = L2 + L1 cos θ:
+///
+/// | row (q) | listing lines | column φ̇_b | column θ̇ |
+/// |---|---|---|---|
+/// | 1 (x_b) | 80 | 0 | 0 |
+/// | 2 (y_b) | 81 | 0 | 0 |
+/// | 3 (ψ_b) | 82-83 | −r θ̇ (L1 + L2 cos θ) / D² | −L1 L2 θ̇ sin θ / D² |
+/// | 4 (θ) | 84 | 0 | 0 |
+/// | 5 (φ_b) | 85 | 0 | 0 |
+/// | 6 (φ_t) | 86-87 | θ̇ sin θ (L1² − L2²) / D² | L1 L2 θ̇ (L1 + L2 cos θ) / (r D²) |
+///
+/// Rows 3-6 are the exact derivatives of J's rows (eq 23, listing lines 71-77); rows 1-2 should
+/// be −r sin ψ_b ψ̇_b and r cos ψ_b ψ̇_b in the first column (docs/errata.md, E001-4). The listing
+/// depends on θ and θ̇ only.
+pub fn appendix_constraint_jacobian_rate(v: &Vehicle, theta_rad: f64, theta_dot_rad_s: f64) -> SMatrix<f64, 6, 2> {
+    let (l1, l2, r) = (v.l1(), v.l2(), v.wheels.radius_m);
+    let (s, c) = theta_rad.sin_cos();
+    let td = theta_dot_rad_s;
+    let d2 = (l2 + l1 * c).powi(2);
+    let mut jd = SMatrix::<f64, 6, 2>::zeros();
+    jd[(PSI, 0)] = -(r * td * (l1 + l2 * c)) / d2;
+    jd[(PSI, 1)] = -(l1 * l2 * td * s) / d2;
+    jd[(PHI_T, 0)] = (td * s * (l1 * l1 - l2 * l2)) / d2;
+    jd[(PHI_T, 1)] = (l1 * l2 * td * (l1 + l2 * c)) / (r * d2);
+    jd
+}
+
 /// Full and reduced equations of motion at one state, by the Lagrange route.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct VehicleEom {
@@ -214,7 +242,8 @@ impl VehicleEom {
     }
 }
 
-/// The equations of motion at pose `q` (φ_t is irrelevant) and independent rates η̇.
+/// The equations of motion at pose `q` (φ_t is irrelevant) and independent rates η̇, with the
+/// J̇ that `v.constraint_rate` selects.
 ///
 /// ```
 /// use nalgebra::{SVector, Vector2};
@@ -227,7 +256,10 @@ impl VehicleEom {
 /// ```
 pub fn eom(v: &Vehicle, q: &SVector<f64, 6>, eta_dot: &Vector2<f64>) -> Result<VehicleEom, Singular> {
     let jac = constraint_jacobian(v, q)?;
-    let jac_rate = constraint_jacobian_rate(v, q, eta_dot)?;
+    let jac_rate = match v.constraint_rate {
+        ConstraintRate::Exact => constraint_jacobian_rate(v, q, eta_dot)?,
+        ConstraintRate::Appendix => appendix_constraint_jacobian_rate(v, q[THETA], eta_dot[1]),
+    };
     let qd = jac * eta_dot;
     let mass = mass_matrix(v, q);
     let coriolis = coriolis_matrix(v, q, &qd);
@@ -284,6 +316,9 @@ pub struct BodySpeeds {
     base_yaw_weight: f64,
     /// Weight of W_t: I_t [kg·m²].
     trailer_yaw_weight: f64,
+    /// m_t r with `constraint_rate = "appendix"`, else 0 [kg·m]: the weight of the term the
+    /// appendix's J̇ drops (see [`BodySpeeds::dynamics`]).
+    appendix_rate_weight: f64,
     /// The constants of [`BodySpeeds::accelerations`].
     closed: ClosedForm,
 }
@@ -366,6 +401,10 @@ impl BodySpeeds {
             trailer_spin_weight: wp,
             base_yaw_weight: wb,
             trailer_yaw_weight: wt,
+            appendix_rate_weight: match v.constraint_rate {
+                ConstraintRate::Exact => 0.0,
+                ConstraintRate::Appendix => v.trailer.mass_kg * r,
+            },
             closed: ClosedForm::new(l1, l2, r, [a, wp, wb, wt]),
         }
     }
@@ -404,13 +443,22 @@ impl BodySpeeds {
             self.base_spin_weight + wp * p[0].re * p[0].re + (wb * yb[0].re * yb[0].re + wt * yt[0].re * yt[0].re);
         let m12 = wp * p[0].re * p[1].re + (wb * yb[0].re * yb[1].re + wt * yt[0].re * yt[1].re);
         let m22 = wp * p[1].re * p[1].re + (wb * yb[1].re * yb[1].re + wt * yt[1].re * yt[1].re);
-        let h1 = p[0].re * ap + (yb[0].re * ab + yt[0].re * at);
-        let h2 = p[1].re * ap + (yb[1].re * ab + yt[1].re * at);
-        ReducedDynamics {
-            mass: Matrix2::new(m11, m12, m12, m22),
-            bias: Vector2::new(h1, h2),
-            yaw_rate_rad_s: yb[0].re * u + yb[1].re * w,
+        let mut h1 = p[0].re * ap + (yb[0].re * ab + yt[0].re * at);
+        let mut h2 = p[1].re * ap + (yb[1].re * ab + yt[1].re * at);
+        let yaw_rate = yb[0].re * u + yb[1].re * w;
+        if self.appendix_rate_weight != 0.0 {
+            // The appendix's J̇ lacks ΔJ̇ = r ψ̇_b (−sin ψ_b, cos ψ_b) in rows x_b, y_b of the
+            // φ̇_b column. With M's lateral row u_i = −sin ψ_b M_{x,i} + cos ψ_b M_{y,i}:
+            // u = (0, m_b + m_t, −m_t (L1 + L2 cos θ), −m_t L2 cos θ, 0, 0) in the body frame, and
+            // JᵀM ΔJ̇ η̇ = r ψ̇_b φ̇_b Jᵀu = m_t r ψ̇_b φ̇_b (r sin θ E / D, L1 L2 sin² θ / D) (the
+            // base's mass meets J's first two rows, which are along the heading, and cancels).
+            // E / D and L1 L2 sin θ / (r D) are P's entries. ψ_b drops out.
+            let s = theta_rad.sin();
+            let k = self.appendix_rate_weight * yaw_rate * u * s * self.r;
+            h1 -= k * p[0].re;
+            h2 -= k * p[1].re;
         }
+        ReducedDynamics { mass: Matrix2::new(m11, m12, m12, m22), bias: Vector2::new(h1, h2), yaw_rate_rad_s: yaw_rate }
     }
 
     /// η̈ and ψ̇_b under the generalized force Γ̄ [N·m]: the solution of M̄ η̈ + C̄ η̇ = Γ̄ that
@@ -447,8 +495,15 @@ impl BodySpeeds {
         let k22 = k.k22[0] + k.k22[1] * c2;
         let rho = w * (k.wp_l1_sq_minus_l2_sq * s * u + k.wp_lambda * e * w);
         let g = -w * (r * e * u + k.l1_l2 * s * w);
-        let h1 = e * rho - k.r_yaw_sum * s * g;
-        let h2 = lambda * s * rho + (k.wt_l1 * c - k.wb_l2) * g;
+        let mut h1 = e * rho - k.r_yaw_sum * s * g;
+        let mut h2 = lambda * s * rho + (k.wt_l1 * c - k.wb_l2) * g;
+        if self.appendix_rate_weight != 0.0 {
+            // D³ times the term the appendix's J̇ drops ([`BodySpeeds::dynamics`]), with
+            // ψ̇_b = −(r s φ̇_b + L2 θ̇) / D: −m_t r φ̇_b (r s φ̇_b + L2 θ̇) s D (r E, L1 L2 s).
+            let a = self.appendix_rate_weight * u * (r * s * u + l2 * w) * s * d;
+            h1 += a * r * e;
+            h2 += a * k.l1_l2 * s;
+        }
         let d3 = d * d * d;
         let (r1, r2) = (d3 * force[0] - h1, d3 * force[1] - h2);
         let [p0, p1, p2, p3, p4] = k.det;
@@ -489,7 +544,14 @@ mod tests {
     /// two orderings of ~60 flops, so agreement to 1e-12 relative (1/D up to ~20/(L1 + L2) here).
     #[test]
     fn accelerations_solve_the_reduced_equations() {
-        let mut v = builtin::articulated_inspection();
+        for rate in [ConstraintRate::Exact, ConstraintRate::Appendix] {
+            accelerations_solve_the_reduced_equations_with(
+                builtin::articulated_inspection().with_constraint_rate(rate),
+            );
+        }
+    }
+
+    fn accelerations_solve_the_reduced_equations_with(mut v: Vehicle) {
         for (l1, l2) in [(0.28, 0.28), (0.31, 0.22), (0.2, 0.35)] {
             (v.base.joint_to_axle_m, v.trailer.joint_to_axle_m) = (l1, l2);
             let k = BodySpeeds::new(&v);

@@ -6,7 +6,7 @@ use toml::Spanned;
 use super::source::{InputError, SourceFile, Warning};
 use super::traction::{TractionFile, WallPressFile, traction, wall_press};
 use super::values::{Expect, checked, file_stem};
-use crate::model::{Module, Vehicle, WheelEnergy, Wheels};
+use crate::model::{ConstraintRate, Module, Vehicle, WheelEnergy, Wheels};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -17,6 +17,7 @@ struct VehicleFile {
     #[allow(dead_code)] // free text for the reader of the file
     description: Option<String>,
     wheel_energy: Option<WheelEnergy>,
+    constraint_rate: Option<ConstraintRate>,
     base: ModuleFile,
     trailer: ModuleFile,
     wheels: WheelsFile,
@@ -100,6 +101,7 @@ pub(crate) fn parse(source: &SourceFile) -> Result<(Vehicle, Vec<Warning>), Inpu
         trailer,
         wheels,
         wheel_energy: file.wheel_energy.unwrap_or(WheelEnergy::Inertia),
+        constraint_rate: file.constraint_rate.unwrap_or_default(),
         wall_press: file.wall_press.as_ref().map(|w| wall_press(source, w)).transpose()?,
         traction: file.traction.as_ref().map(|t| traction(source, t)).transpose()?,
     };

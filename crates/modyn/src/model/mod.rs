@@ -10,7 +10,7 @@ pub mod wall_press;
 pub use chain::{ArrangementRules, Body, Chain, ChainModule, ChainState, JointFriction, JointKind};
 pub(crate) use chain_model::Joint;
 pub use chain_model::{ChainModel, ModuleConstants};
-pub use vehicle::{Module, SINGULARITY_MARGIN, Vehicle, WheelEnergy, Wheels};
+pub use vehicle::{ConstraintRate, Module, SINGULARITY_MARGIN, Vehicle, WheelEnergy, Wheels};
 pub use wall_press::{DrivenWheels, TractionSetup, WallPress};
 
 /// A validated robot model.

@@ -35,6 +35,30 @@ impl WheelEnergy {
     }
 }
 
+/// Which J̇ (the rate of the constraint Jacobian J of eq 23) enters C̄ = JᵀMJ̇ + JᵀCJ (eq 27).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ConstraintRate {
+    /// The exact time derivative of J along the motion; the default.
+    #[default]
+    Exact,
+    /// The appendix's J̇ as printed (seed 001, derivation listing lines 80-87): its first two
+    /// rows are zero where d/dt (r cos ψ_b, r sin ψ_b) = r ψ̇_b (−sin ψ_b, cos ψ_b). Kept so that
+    /// the paper's figures can be reproduced; the energy is then not conserved (docs/errata.md,
+    /// E001-4).
+    Appendix,
+}
+
+impl ConstraintRate {
+    /// The value of the model key `constraint_rate` that selects this J̇.
+    pub fn key(self) -> &'static str {
+        match self {
+            ConstraintRate::Exact => "exact",
+            ConstraintRate::Appendix => "appendix",
+        }
+    }
+}
+
 /// One module's rigid body and where its axle sits.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Module {
@@ -74,6 +98,8 @@ pub struct Vehicle {
     pub wheels: Wheels,
     /// Which wheel kinetic-energy term to use.
     pub wheel_energy: WheelEnergy,
+    /// Which J̇ enters C̄ (model key `constraint_rate`).
+    pub constraint_rate: ConstraintRate,
     /// The legs' spring wall press (`[wall_press]`), for traction in pipes.
     pub wall_press: Option<WallPress>,
     /// Wheel-wall contact, motion and motors (`[traction]`), for traction in pipes.
@@ -114,6 +140,11 @@ impl Vehicle {
     pub fn with_wheel_energy(&self, wheel_energy: WheelEnergy) -> Vehicle {
         Vehicle { wheel_energy, ..self.clone() }
     }
+
+    /// The same vehicle with the other J̇.
+    pub fn with_constraint_rate(&self, constraint_rate: ConstraintRate) -> Vehicle {
+        Vehicle { constraint_rate, ..self.clone() }
+    }
 }
 
 #[cfg(test)]
@@ -124,6 +155,9 @@ mod tests {
     #[test]
     fn wheel_energy_keys_are_the_file_values() {
         for mode in [WheelEnergy::Inertia, WheelEnergy::Appendix] {
+            assert_eq!(serde_json::to_value(mode).unwrap(), mode.key());
+        }
+        for mode in [ConstraintRate::Exact, ConstraintRate::Appendix] {
             assert_eq!(serde_json::to_value(mode).unwrap(), mode.key());
         }
     }
