@@ -72,6 +72,11 @@ fn check_reports_every_kind_of_bad_model_clearly() {
             &["wheel_energy", "exact", "inertia", "appendix"],
         ),
         (
+            "bad_rate",
+            good.replace("wheel_energy = \"inertia\"", "wheel_energy = \"inertia\"\nconstraint_rate = \"printed\""),
+            &["constraint_rate", "printed", "exact", "appendix"],
+        ),
+        (
             "bad_kind",
             good.replace("kind = \"center-articulated\"", "kind = \"hexapod\""),
             &["kind", "hexapod", "center-articulated"],
@@ -285,6 +290,8 @@ fn report_writes_an_index_with_the_four_cases() {
     let index = std::fs::read_to_string(dir.path().join("index.md")).unwrap();
     for n in 1..=4 {
         assert!(index.contains(&format!("case{n}-trajectory.svg")));
+        assert!(index.contains(&format!("case{n}-jdot.svg")));
+        assert!(dir.path().join(format!("case{n}-appendix-printed-jdot.csv")).is_file());
         assert!(dir.path().join(format!("case{n}-inertia.csv")).is_file());
     }
     assert!(index.contains("traction.svg") && index.contains("Steepest climbable inclination"));

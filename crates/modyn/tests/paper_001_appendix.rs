@@ -214,7 +214,8 @@ fn case1_energy_drifts_with_the_printed_jdot_and_is_conserved_with_the_exact_one
 /// Case 2 (1 N·m on the wheels from rest at θ = 10°) and case 4 (1 N·m and 0.1 N·m, b_θ = 0.2)
 /// with the paper's wheel term, exact against printed J̇, at the report's tolerances (each
 /// case's own: rtol 1e-6) and at rtol 1e-10; the figures below hold at both.
-/// Case 2: θ oscillates within ±10° with both, but the phase drifts: θ(20 s) = 9.96° (exact)
+/// Case 2: θ swings at ±10° to the end with the exact J̇; with the printed one the swing decays
+/// to ±6.52° over the last 2 s, and the phase drifts: θ(20 s) = 9.96° (exact)
 /// against −3.19° (printed); φ̇_b(20 s) 39.78 vs 39.52 rad/s; ψ_b(20 s) 0.51° vs 4.80°; the
 /// end point moves by 0.044 m. The printed J̇ loses energy: E(20 s) = 394.10 J while
 /// E(0) + W = 396.83 J (exact: 398.01 J, equal to E(0) + W).
@@ -233,6 +234,12 @@ fn case2_and_case4_differ_with_the_printed_jdot() {
         let e_end = |r: &Run| *r.kinetic_energy_j.last().unwrap();
         let budget = |r: &Run| r.kinetic_energy_j[0] + r.input_work_j.last().unwrap();
         assert!(max_deg(&e2) < 10.0 + 1e-4 && max_deg(&p2) < 10.0 + 1e-4);
+        let late_swing = |r: &Run| {
+            let th = r.column("theta_rad");
+            (at(r, 18.0)..r.len()).fold(0f64, |m, k| m.max(th[k].abs())).to_degrees()
+        };
+        assert!(late_swing(&e2) > 9.99, "{}", late_swing(&e2));
+        near(late_swing(&p2), 6.52, 0.05);
         near(end(&e2, 1).to_degrees(), 9.962, 0.002);
         near(end(&p2, 1).to_degrees(), -3.19, 0.02);
         near(end(&e2, 2), 39.777, 0.001);

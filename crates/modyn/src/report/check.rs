@@ -51,7 +51,7 @@ pub fn model_text(path: &Path, model: &Model, scenario: Option<ScenarioSummary>)
         Model::Vehicle(v) => {
             let mut t = format!(
                 "{}: ok — center-articulated vehicle `{}`: L1 = {} m, L2 = {} m, r = {} m, {} wheels per module, \
-                 wheel energy \"{}\"\n",
+                 wheel energy \"{}\"{}\n",
                 path.display(),
                 v.name,
                 shortest(v.l1()),
@@ -59,6 +59,10 @@ pub fn model_text(path: &Path, model: &Model, scenario: Option<ScenarioSummary>)
                 shortest(v.wheels.radius_m),
                 v.wheels.count_per_module,
                 v.wheel_energy.key(),
+                match v.constraint_rate {
+                    crate::model::ConstraintRate::Exact => "",
+                    crate::model::ConstraintRate::Appendix => ", constraint rate \"appendix\" (J̇ as printed)",
+                },
             );
             if v.wall_press.is_some() || v.traction.is_some() {
                 let given = |b: bool| if b { "given" } else { "none" };

@@ -9,7 +9,7 @@ use serde_json::{Value, json};
 use super::table::{chop, chop_against, chop_vec, json_matrix, text_matrix};
 use crate::dynamics::chain::{ChainEquations, TOOL_JACOBIAN_ROWS};
 use crate::dynamics::vehicle::{COORDINATES, REDUCED_COORDINATES, VehicleEom};
-use crate::model::{Chain, Vehicle};
+use crate::model::{Chain, ConstraintRate, Vehicle};
 
 /// C chopped against M's size times the largest rate (the size C's entries have).
 fn chain_coriolis(e: &ChainEquations) -> DMatrix<f64> {
@@ -117,6 +117,7 @@ pub fn vehicle_json(v: &Vehicle, e: &VehicleEom) -> Value {
     json!({
         "model": v.name,
         "wheel_energy": v.wheel_energy,
+        "constraint_rate": v.constraint_rate,
         "coordinates": COORDINATES,
         "reduced_coordinates": REDUCED_COORDINATES,
         "q": e.q.as_slice(),
@@ -142,12 +143,16 @@ pub fn vehicle_text(v: &Vehicle, e: &VehicleEom) -> String {
     let [(_, mass), (_, coriolis), (_, jac), _, (_, mbar), (_, cbar)] = vehicle_matrices(e);
     let red = &REDUCED_COORDINATES;
     format!(
-        "model `{}` (wheel energy: {})\nq  = [{}] = {:?}\nq̇  = J η̇ = {:?}\n\n\
+        "model `{}` (wheel energy: {}{})\nq  = [{}] = {:?}\nq̇  = J η̇ = {:?}\n\n\
          Reduced equations (eq 27), η = [phi_b, theta]:  M̄ η̈ + C̄ η̇ = Jᵀ Γ\n\n\
          M̄ = JᵀMJ [kg·m²]\n{}\nC̄ = JᵀMJ̇ + JᵀCJ [kg·m²/s]\n{}\nJ (q̇ = J η̇, eq 23)\n{}\n\
          M = ∂²T/∂q̇² [SI]\n{}\nC (Christoffel) [SI]\n{}",
         v.name,
         v.wheel_energy.key(),
+        match v.constraint_rate {
+            ConstraintRate::Exact => "",
+            ConstraintRate::Appendix => "; J̇ as the appendix prints it, docs/errata.md E001-4",
+        },
         COORDINATES.join(", "),
         e.q.as_slice(),
         e.qd.as_slice(),

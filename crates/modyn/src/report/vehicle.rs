@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use super::plot::{Figure, Panel, PlotError, Series, write_figures};
 use super::table::{fmt, markdown};
-use crate::model::{Vehicle, WheelEnergy};
+use crate::model::{ConstraintRate, Vehicle, WheelEnergy};
 use crate::sim::integrator::Tolerances;
 use crate::sim::run::Run;
 use crate::sim::scenario::Scenario;
@@ -13,7 +13,12 @@ use crate::sim::vehicle::{SimError, simulate, trailer_path};
 
 /// The run as JSON ([`super::run::run_json`]) with the model and the scenario.
 pub fn run_json(vehicle: &Vehicle, scenario: &Scenario, run: &Run) -> serde_json::Value {
-    let head = serde_json::json!({ "model": vehicle.name, "wheel_energy": vehicle.wheel_energy, "scenario": scenario });
+    let head = serde_json::json!({
+        "model": vehicle.name,
+        "wheel_energy": vehicle.wheel_energy,
+        "constraint_rate": vehicle.constraint_rate,
+        "scenario": scenario,
+    });
     super::run::run_json(run, head)
 }
 
@@ -144,6 +149,44 @@ pub fn write_plots(dir: &Path, stem: &str, title: &str, runs: &[Labelled]) -> Re
     write_figures(dir, stem, &figures)
 }
 
+/// Writes `{stem}-jdot.svg` (and its PNG) into `dir`: the paper's model with the exact J̇ beside
+/// the same model with the J̇ its appendix prints (docs/errata.md, E001-4) — the base's path,
+/// θ(t), E(t) and the energy balance E(t) − E(0) − W(t).
+pub fn write_jdot_plots(
+    dir: &Path,
+    stem: &str,
+    title: &str,
+    exact: &Labelled,
+    printed: &Labelled,
+) -> Result<Vec<PathBuf>, PlotError> {
+    let cols = [columns(exact.vehicle, exact.run), columns(printed.vehicle, printed.run)];
+    let names = [exact.label.to_string(), printed.label.to_string()];
+    let series = |pick| series_of(&cols, &names, pick);
+    let time_panel = |title, y_label, series| Panel { title, x_label: "time [s]", y_label, series, equal_axes: false };
+    let traj_title = format!("{title}, appendix's wheel term: base axle centre");
+    let figure = Figure {
+        panels: vec![
+            Panel {
+                title: &traj_title,
+                x_label: "x [m]",
+                y_label: "y [m]",
+                series: series(|c| (&c.x, &c.y)),
+                equal_axes: true,
+            },
+            time_panel("joint angle θ", "θ [deg]", series(|c| (&c.t, &c.theta_deg))),
+            time_panel("kinetic energy E(t)", "energy [J]", series(|c| (&c.t, &c.energy))),
+            time_panel(
+                "energy balance E(t) − E(0) − W(t): zero for the exact J̇, not for the printed one",
+                "residual [J]",
+                series(|c| (&c.t, &c.residual)),
+            ),
+        ],
+        width_px: 900,
+        panel_height_px: 360,
+    };
+    write_figures(dir, stem, &[("jdot", figure)])
+}
+
 /// The report's vehicle section could not be made.
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
@@ -175,18 +218,24 @@ pub enum ReportError {
 /// Tolerances of the tight-tolerance energy audit in the report.
 const AUDIT_TOLERANCES: Tolerances = Tolerances { rtol: 1e-10, atol: 1e-12 };
 
-/// Runs seed 001's four cases on `vehicle` with both wheel-energy terms, writes CSVs and plots
-/// into `dir`, and returns the Markdown section (image links relative to `dir`).
+/// Runs seed 001's four cases on `vehicle` with both wheel-energy terms, and with the paper's
+/// model as printed (the appendix's wheel term and J̇), writes CSVs and plots into `dir`, and
+/// returns the Markdown section (image links relative to `dir`).
 pub fn cases_section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportError> {
-    let default = vehicle.with_wheel_energy(WheelEnergy::Inertia);
-    let appendix = vehicle.with_wheel_energy(WheelEnergy::Appendix);
+    let exact = vehicle.with_constraint_rate(ConstraintRate::Exact);
+    let default = exact.with_wheel_energy(WheelEnergy::Inertia);
+    let appendix = exact.with_wheel_energy(WheelEnergy::Appendix);
+    let printed = appendix.with_constraint_rate(ConstraintRate::Appendix);
     let mut md = String::from("## Seed 001: center-articulated inspection robot, simulation cases (section 4)\n\n");
     md += &format!(
         "Model `{}`: L1 = {} m, L2 = {} m, r = {} m, m_b = {} kg, m_t = {} kg, I_b = {} kg·m², I_t = {} kg·m², \
-         m_w = {} kg, I_w = {} kg·m², {} wheels per module. Each case runs twice: with the physically right \
-         wheel term ½ I_w φ̇² per wheel (**inertia**, the default) and with the appendix's m_w (φ̇_b² + φ̇_t²) \
-         (**appendix**, which reproduces the paper's figures; see docs/errata.md). Solver: Dormand–Prince 5(4) \
-         at each case's tolerances; the last columns repeat the energy audit at rtol 1e-10.\n\n",
+         m_w = {} kg, I_w = {} kg·m², {} wheels per module. Each case runs with two wheel terms, the physically right \
+         ½ I_w φ̇² per wheel (**inertia**, the default) and the appendix's m_w (φ̇_b² + φ̇_t²) \
+         (**appendix**, which reproduces the paper's figures; see docs/errata.md, E001-1). A third run is the \
+         paper's model as printed: the appendix's wheel term with the J̇ of its derivation listing, whose first \
+         two rows are zero (**appendix, printed J̇**; E001-4); its energy audit shows that it does not conserve \
+         energy. Solver: Dormand–Prince 5(4) at each case's tolerances; the last columns repeat the energy \
+         audit at rtol 1e-10.\n\n",
         vehicle.name,
         vehicle.l1(),
         vehicle.l2(),
@@ -201,7 +250,7 @@ pub fn cases_section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportErro
     );
     let header = [
         "case",
-        "wheel term",
+        "model",
         "φ_b(end) [rad]",
         "θ(end) [deg]",
         "φ̇_b(end) [rad/s]",
@@ -222,14 +271,17 @@ pub fn cases_section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportErro
     for n in 1..=4 {
         let scenario = crate::input::builtin::case(n, vehicle);
         let mut runs = Vec::new();
-        for v in [&default, &appendix] {
+        for (v, mode) in [(&default, "inertia"), (&appendix, "appendix"), (&printed, "appendix, printed J̇")] {
             let sim_err = |source| ReportError::Sim { case: scenario.name.clone(), source };
             let run = simulate(v, &scenario, None).map_err(sim_err)?;
             let tight =
                 simulate(v, &Scenario { tolerances: AUDIT_TOLERANCES, ..scenario.clone() }, None).map_err(sim_err)?;
-            let mode = v.wheel_energy.key();
+            let file = match v.constraint_rate {
+                ConstraintRate::Exact => v.wheel_energy.key().to_string(),
+                ConstraintRate::Appendix => format!("{}-printed-jdot", v.wheel_energy.key()),
+            };
             let csv = super::run::run_csv(&run);
-            crate::io::write_atomic(&dir.join(format!("{}-{mode}.csv", scenario.name)), csv.as_bytes())?;
+            crate::io::write_atomic(&dir.join(format!("{}-{file}.csv", scenario.name)), csv.as_bytes())?;
             let last = run.row(run.len() - 1); // phi_b, θ, φ̇_b, θ̇, x, y, ψ
             let energy = |e: &[f64]| (e[0], e[e.len() - 1]);
             let (e_first, e_last) = energy(&run.kinetic_energy_j);
@@ -256,14 +308,18 @@ pub fn cases_section(dir: &Path, vehicle: &Vehicle) -> Result<String, ReportErro
         let labelled: Vec<Labelled> =
             runs.iter().map(|(mode, v, run)| Labelled { label: mode, vehicle: v, run }).collect();
         let title = format!("{} ({})", scenario.name, scenario.description);
-        let paths = write_plots(dir, &scenario.name, &scenario.name, &labelled)?;
+        let mut paths = write_plots(dir, &scenario.name, &scenario.name, &labelled[..2])?;
+        let exact_label = Labelled { label: "exact J̇", ..labelled[1] };
+        let printed_label = Labelled { label: "printed J̇", ..labelled[2] };
+        paths.extend(write_jdot_plots(dir, &scenario.name, &scenario.name, &exact_label, &printed_label)?);
         figures += &format!("### {title}\n\n");
         for p in paths {
             let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
             figures += &format!("![{name}]({name})\n\n");
         }
         figures += &format!(
-            "Series: [{0}-inertia.csv]({0}-inertia.csv), [{0}-appendix.csv]({0}-appendix.csv).\n\n",
+            "Series: [{0}-inertia.csv]({0}-inertia.csv), [{0}-appendix.csv]({0}-appendix.csv), \
+             [{0}-appendix-printed-jdot.csv]({0}-appendix-printed-jdot.csv).\n\n",
             scenario.name
         );
     }
