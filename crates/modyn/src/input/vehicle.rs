@@ -8,7 +8,7 @@ use super::traction::{
     JointFile, PressDesignFile, TractionFile, WallPressFile, joint, press_design, traction, wall_press,
 };
 use super::values::{Expect, checked, file_stem};
-use crate::model::{Module, Vehicle, WheelEnergy, Wheels};
+use crate::model::{ConstraintRate, Module, Vehicle, WheelEnergy, Wheels};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -19,6 +19,7 @@ struct VehicleFile {
     #[allow(dead_code)] // free text for the reader of the file
     description: Option<String>,
     wheel_energy: Option<WheelEnergy>,
+    constraint_rate: Option<ConstraintRate>,
     base: ModuleFile,
     trailer: ModuleFile,
     wheels: WheelsFile,
@@ -104,6 +105,7 @@ pub(crate) fn parse(source: &SourceFile) -> Result<(Vehicle, Vec<Warning>), Inpu
         trailer,
         wheels,
         wheel_energy: file.wheel_energy.unwrap_or(WheelEnergy::Inertia),
+        constraint_rate: file.constraint_rate.unwrap_or_default(),
         wall_press: file.wall_press.as_ref().map(|w| wall_press(source, w)).transpose()?,
         traction: file.traction.as_ref().map(|t| traction(source, t, (count as u32 / 2).max(1))).transpose()?,
         press_design: file.press_design.as_ref().map(|p| press_design(source, p)).transpose()?,

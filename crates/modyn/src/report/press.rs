@@ -169,7 +169,7 @@ pub fn section(dir: &std::path::Path, vehicle: &crate::model::Vehicle) -> Result
             Err(no) => no.to_string(),
         };
         md += &format!(
-            "**Joint servos.** {}. From the catalogue: {choice}. docs/errata.md E001-14.\n\n![joint.svg](joint.svg)\n\n",
+            "**Joint servos.** {}. From the catalogue: {choice}. docs/errata.md E001-16.\n\n![joint.svg](joint.svg)\n\n",
             super::sizing::joint_sentence(&j)
         );
         let along = crate::sizing::joint_pitch::pitch_torque_along(vehicle, &j.setup, j.module);
