@@ -13,6 +13,7 @@ use nalgebra::SVector;
 
 mod driver;
 mod events;
+pub mod rosenbrock;
 pub mod runge_kutta;
 mod step_control;
 pub mod tableaus;
