@@ -35,6 +35,10 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
         Model::Vehicle(v) => v,
         Model::Chain(c) => return chain(&c, model_path, scenario_path, sample_dt_s, format, out),
     };
+    let source = modyn::input::SourceFile::load(scenario_path)?;
+    if modyn::input::climb_scenario::is_climb(&source.text) {
+        return climb(&v, &source, model_path, sample_dt_s, format, out);
+    }
     let scenario = modyn::input::scenario::load(scenario_path, &v)?;
     let run = simulate(&v, &scenario, sample_dt_s)?;
     let text = match format {
@@ -96,4 +100,25 @@ fn chain(
     deliver(out, &scenario.name, format, &text, &summary, &[model_path, scenario_path], |dir| {
         write_plots(dir, &scenario.name, c, &run)
     })
+}
+
+/// `simulate` with a climb scenario (a `[pipe]` table): seed 001's robot climbing a pipe with
+/// slip (`modyn::sim::climb`). No plots: the series go to the CSV or JSON.
+fn climb(
+    v: &modyn::model::Vehicle,
+    source: &modyn::input::SourceFile,
+    model_path: &Path,
+    sample_dt_s: Option<f64>,
+    format: CsvOrJson,
+    out: Option<&Path>,
+) -> anyhow::Result<()> {
+    use modyn::report::climb::{climb_csv, climb_json, climb_summary};
+    let scenario = modyn::input::climb_scenario::parse(source, v)?;
+    let run = modyn::sim::climb::simulate(v, &scenario, sample_dt_s)?;
+    let text = match format {
+        CsvOrJson::Csv => climb_csv(&run),
+        CsvOrJson::Json => modyn::report::table::json_text(&climb_json(v, &scenario, &run)),
+    };
+    let summary = climb_summary(&scenario, &run);
+    deliver(out, &scenario.name, format, &text, &summary, &[model_path, source.path.as_path()], |_| Ok(Vec::new()))
 }

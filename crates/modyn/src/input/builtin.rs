@@ -45,6 +45,22 @@ pub const TASKS: [(&str, &str, &str); 4] = [
     ("tasks/modular-kit-reach.toml", "modular-kit.toml", include_str!("../../../../tasks/modular-kit-reach.toml")),
 ];
 
+/// The climb scenarios (`sim::climb`), as (file name, text).
+pub const CLIMBS: [(&str, &str); 4] = [
+    ("scenarios/climb-vertical-fixed.toml", include_str!("../../../../scenarios/climb-vertical-fixed.toml")),
+    ("scenarios/climb-vertical-feedback.toml", include_str!("../../../../scenarios/climb-vertical-feedback.toml")),
+    ("scenarios/climb-wet-fixed.toml", include_str!("../../../../scenarios/climb-wet-fixed.toml")),
+    ("scenarios/climb-wet-feedback.toml", include_str!("../../../../scenarios/climb-wet-feedback.toml")),
+];
+
+/// A shipped climb scenario by file name (`"scenarios/climb-wet-fixed.toml"`), as a source to
+/// parse with `input::climb_scenario::parse` (panics on a name not shipped: a programmer error).
+pub fn climb(path: &str) -> SourceFile {
+    let (file, text) =
+        CLIMBS.iter().find(|(file, _)| *file == path).unwrap_or_else(|| panic!("no shipped climb {path}"));
+    SourceFile::from_text(*file, *text)
+}
+
 /// `catalogues/motors.toml`, as text.
 pub const CATALOGUE: &str = include_str!("../../../../catalogues/motors.toml");
 

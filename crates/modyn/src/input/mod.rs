@@ -8,6 +8,7 @@ pub mod assignments;
 pub mod builtin;
 pub mod catalogue;
 mod chain;
+pub mod climb_scenario;
 mod drive;
 pub mod model;
 pub mod scenario;

@@ -3,6 +3,7 @@
 pub mod arrangement;
 pub mod chain;
 pub mod check;
+pub mod climb;
 pub mod eom;
 pub mod inverse;
 pub mod paper000;

@@ -2,6 +2,7 @@
 //! and of serial chains.
 
 pub mod chain;
+pub mod climb;
 pub mod inputs;
 pub mod integrator;
 pub mod run;

@@ -388,6 +388,18 @@ fn contacts(
     ]
 }
 
+/// Both modules' wheel normal forces at press force `press_force_n` per leg and inclination
+/// `incline_rad` (the split of the module docs), without validating the inputs: for a simulator
+/// that has validated them once and asks at every evaluation (`sim::climb`).
+pub fn module_contacts(
+    robot: &TractionRobot,
+    cond: &TractionConditions,
+    incline_rad: f64,
+    press_force_n: f64,
+) -> [ModuleContact; 2] {
+    contacts(robot, cond, incline_sin_cos(incline_rad).1, press_force_n)
+}
+
 /// Driven wheel groups as (count, normal force per wheel [N]): each driven module's upper and
 /// lower wheels.
 fn driven_groups(modules: &[ModuleContact; 2], w: f64) -> [(f64, f64); 4] {

@@ -60,6 +60,7 @@ pub fn forward_difference_jacobian<S: OdeSystem<N> + ?Sized, const N: usize>(
 }
 
 /// ROS34PW2's coefficients (Rang & Angermann 2005, table 3.3), as printed to 17 digits.
+#[allow(clippy::excessive_precision)] // as printed
 mod ros34pw2 {
     pub const GAMMA: f64 = 4.3586652150845900e-1;
     pub const C: [f64; 4] = [0.0, 8.7173304301691801e-1, 7.3157995778885237e-1, 1.0];
