@@ -308,4 +308,9 @@ impl StiffSystem<STATE_LEN> for ClimbOde<'_> {
     fn autonomous(&self) -> bool {
         true
     }
+
+    /// The ledger, y[7..]: nothing depends on it.
+    fn quadratures(&self) -> usize {
+        STATE_LEN - 7
+    }
 }

@@ -37,6 +37,14 @@ pub trait StiffSystem<const N: usize>: OdeSystem<N> {
     fn autonomous(&self) -> bool {
         false
     }
+
+    /// How many trailing components are quadratures, ∫ g(t, y) dt, that no component of f
+    /// depends on (their columns of ∂f/∂y are zero). Default: 0. The linear system is then
+    /// block triangular, and only its leading (N − Q) × (N − Q) block is factorised: the
+    /// quadratures' increments follow by a product (an energy ledger costs next to nothing).
+    fn quadratures(&self) -> usize {
+        0
+    }
 }
 
 /// Forward-difference columns `columns` of ∂f/∂y (the others are zero), `f` = f(t, y).
@@ -188,7 +196,7 @@ impl Rosenbrock {
                     h = t_end - t;
                 }
                 let matrix = SMatrix::<f64, N, N>::identity() - jac * (h * GAMMA);
-                let Some(lu) = Lu::factor(matrix) else {
+                let Some(lu) = Lu::factor(matrix, N - system.quadratures().min(N)) else {
                     h = control.failed(t, h, &mut stats)?;
                     continue;
                 };
@@ -261,18 +269,24 @@ impl Rosenbrock {
 }
 
 /// An LU factorisation with partial pivoting of a small matrix, on the stack (nalgebra's
-/// needs trait bounds a const-generic N cannot state).
+/// needs trait bounds a const-generic N cannot state); of its leading d × d block when the
+/// matrix is [[A, 0], [B, I]] (d leading rows and columns).
 struct Lu<const N: usize> {
     lu: SMatrix<f64, N, N>,
     pivot: [usize; N],
+    d: usize,
 }
 
 impl<const N: usize> Lu<N> {
-    /// P A = L U, or `None` when a pivot is zero or not finite (singular to working precision).
-    fn factor(mut a: SMatrix<f64, N, N>) -> Option<Lu<N>> {
+    /// P A = L U of the leading d × d block (the rest being [B, I] below it and 0 beside it),
+    /// or `None` when a pivot is zero or not finite (singular to working precision).
+    fn factor(mut a: SMatrix<f64, N, N>, d: usize) -> Option<Lu<N>> {
         let mut pivot = [0usize; N];
-        for k in 0..N {
-            let (p, max) = (k..N).map(|i| (i, a[(i, k)].abs())).fold((k, -1.0), |b, c| if c.1 > b.1 { c } else { b });
+        for (k, p) in pivot.iter_mut().enumerate().skip(d) {
+            *p = k;
+        }
+        for k in 0..d {
+            let (p, max) = (k..d).map(|i| (i, a[(i, k)].abs())).fold((k, -1.0), |b, c| if c.1 > b.1 { c } else { b });
             if !(max > 0.0 && max.is_finite()) {
                 return None;
             }
@@ -280,38 +294,47 @@ impl<const N: usize> Lu<N> {
             if p != k {
                 a.swap_rows(k, p);
             }
-            let d = a[(k, k)];
-            for i in k + 1..N {
-                let l = a[(i, k)] / d;
+            let pivot_value = a[(k, k)];
+            for i in k + 1..d {
+                let l = a[(i, k)] / pivot_value;
                 a[(i, k)] = l;
                 if l != 0.0 {
-                    for j in k + 1..N {
+                    for j in k + 1..d {
                         a[(i, j)] -= l * a[(k, j)];
                     }
                 }
             }
         }
-        Some(Lu { lu: a, pivot })
+        Some(Lu { lu: a, pivot, d })
     }
 
     /// x with A x = b.
     fn solve(&self, mut b: SVector<f64, N>) -> SVector<f64, N> {
-        for k in 0..N {
+        let d = self.d;
+        for k in 0..d {
             b.swap_rows(k, self.pivot[k]);
         }
-        for i in 0..N {
+        for i in 0..d {
             let mut s = b[i];
             for j in 0..i {
                 s -= self.lu[(i, j)] * b[j];
             }
             b[i] = s;
         }
-        for i in (0..N).rev() {
+        for i in (0..d).rev() {
             let mut s = b[i];
-            for j in i + 1..N {
+            for j in i + 1..d {
                 s -= self.lu[(i, j)] * b[j];
             }
             b[i] = s / self.lu[(i, i)];
+        }
+        // the rows below: B x_d + x_q = b_q (B untouched by the factorisation)
+        for i in d..N {
+            let mut s = b[i];
+            for j in 0..d {
+                s -= self.lu[(i, j)] * b[j];
+            }
+            b[i] = s;
         }
         b
     }
@@ -385,9 +408,13 @@ mod tests {
     fn lu_solves_with_pivoting() {
         let a = SMatrix::<f64, 3, 3>::new(0.0, 2.0, 1.0, 1.0, 1.0, 0.0, 3.0, 0.0, 4.0);
         let x = SVector::from([1.0, -2.0, 0.5]);
-        let got = Lu::factor(a).unwrap().solve(a * x);
+        let got = Lu::factor(a, 3).unwrap().solve(a * x);
         assert!((got - x).norm() < 1e-14, "{got}");
-        assert!(Lu::factor(SMatrix::<f64, 2, 2>::new(1.0, 2.0, 2.0, 4.0)).is_none());
+        assert!(Lu::factor(SMatrix::<f64, 2, 2>::new(1.0, 2.0, 2.0, 4.0), 2).is_none());
+        // block triangular [[A, 0], [B, I]]: the leading block alone is factorised
+        let b = SMatrix::<f64, 3, 3>::new(0.0, 2.0, 0.0, 1.0, 1.0, 0.0, 3.0, -1.0, 1.0);
+        let got = Lu::factor(b, 2).unwrap().solve(b * x);
+        assert!((got - x).norm() < 1e-14, "{got}");
     }
 
     #[test]
