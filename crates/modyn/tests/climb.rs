@@ -172,7 +172,8 @@ fn bad_input_names_its_file_line_and_key() {
 /// The four shipped climbs, as docs/climbing.md's table prints them.
 fn table() -> (String, [ClimbSummary; 4]) {
     let names = ["climb-vertical-fixed", "climb-vertical-feedback", "climb-wet-fixed", "climb-wet-feedback"];
-    let summaries = names.map(|n| run(&shipped(&format!("scenarios/{n}.toml")), 0.05).summary);
+    let robot = builtin::articulated_inspection();
+    let summaries = names.map(|n| simulate(&robot, &shipped(&format!("scenarios/{n}.toml")), None).unwrap().summary);
     let mut out = String::from(
         "| scenario | climbed [m] | slip distance [m] | energy per metre [J/m] | peak press per leg [N] | peak torque per wheel [N·m] |\n\
          |---|---|---|---|---|---|\n",

@@ -84,5 +84,10 @@ fn every_toml_example_in_the_format_reference_is_accepted() {
     modyn::input::task::parse(&source("task", task), &demining).unwrap_or_else(|e| panic!("{e}"));
     read += 4;
 
+    let climb = find("[pipe]");
+    modyn::input::climb_scenario::parse(&source("climb scenario", climb), &with_traction)
+        .unwrap_or_else(|e| panic!("{e}"));
+    read += 1;
+
     assert_eq!(read, blocks.len(), "every example is read by a test above; a new one needs its loader here");
 }

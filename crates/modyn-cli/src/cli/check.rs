@@ -28,9 +28,18 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
     let mut report = String::new();
     if let Some(path) = &a.model {
         let model = super::load_model(path)?;
+        let mut climb = None;
         let (chain_scenario, vehicle_scenario) = match (&a.scenario, &model) {
             (Some(s), Model::Chain(c)) => (Some(modyn::input::scenario::load_chain(s, c)?), None),
-            (Some(s), Model::Vehicle(v)) => (None, Some(modyn::input::scenario::load(s, v)?)),
+            (Some(s), Model::Vehicle(v)) => {
+                let source = modyn::input::SourceFile::load(s)?;
+                if modyn::input::climb_scenario::is_climb(&source.text) {
+                    climb = Some(modyn::input::climb_scenario::parse(&source, v)?);
+                    (None, None)
+                } else {
+                    (None, Some(modyn::input::scenario::load(s, v)?))
+                }
+            }
             (None, _) => (None, None),
         };
         let summary = |kind, name, t_end_s, tolerances| ScenarioSummary {
@@ -43,7 +52,7 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
         let scenario = match (&chain_scenario, &vehicle_scenario) {
             (Some(s), _) => Some(summary("chain scenario", &s.name, s.t_end_s, s.tolerances)),
             (_, Some(s)) => Some(summary("scenario", &s.name, s.t_end_s, s.tolerances)),
-            _ => None,
+            _ => climb.as_ref().map(|s| summary("climb scenario", &s.name, s.t_end_s, s.tolerances)),
         };
         report += &model_text(path, &model, scenario);
     }

@@ -19,7 +19,8 @@
 //! ≥ 0 everywhere (μ(s) s ≥ 0), and its stiffness (≈ μ_p C N / v_ε) is what the linearly
 //! implicit integrator (`sim::integrator::rosenbrock`) is for. The price: under a steady load
 //! F < μ_p N the contact creeps at a small slip s with μ(s) N = F instead of sticking, of order
-//! v_ε F / (μ_p C N) — 0.1–0.4 % of the climbing speed at the shipped scenarios' v_ε = 1 mm/s.
+//! v_ε: at the shipped scenarios' v_ε = 0.2 mm/s and F / N = 0.33, s = 0.11 mm/s, 0.1 % of the
+//! climbing speed.
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
