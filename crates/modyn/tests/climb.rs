@@ -137,7 +137,7 @@ fn bad_input_names_its_file_line_and_key() {
         ("kind", with(&t, "kind", "\"pid\""), "controller.kind", "force-feedback"),
         ("motor", with(&t, "motor", "\"Waveshare 40 kg·cm serial bus servo\""), "drive.motor", "no-load speed"),
         ("speed_m_s", with(&t, "speed_m_s", "0.5"), "controller.speed_m_s", "no-load speed"),
-        ("wheels_per_motor", with(&t, "wheels_per_motor", "0"), "drive.wheels_per_motor", "whole number"),
+        ("wheels_per_motor", with(&t, "wheels_per_motor", "0"), "drive.wheels_per_motor", "one leg"),
         ("max_travel_m", with(&t, "max_travel_m", "-0.02"), "press.max_travel_m", "above min_travel_m"),
         ("rtol", with(&t, "rtol", "2.0"), "solver.rtol", "between"),
     ];

@@ -180,7 +180,7 @@ pub fn parse(source: &SourceFile, vehicle: &Vehicle) -> Result<ClimbScenario, In
         ));
     };
     let pipe = pipe(source, &file.pipe, vehicle)?;
-    let (motor, bearing_damping_nms) = drive(source, &file.drive)?;
+    let (motor, bearing_damping_nms) = drive(source, &file.drive, vehicle.wheels.count_per_module / 2)?;
     let actuator = press(source, &file.press)?;
     let controller = controller(source, &file.controller, &motor, vehicle.wheels.radius_m)?;
     let s = &file.solver;
@@ -285,13 +285,16 @@ fn pipe(source: &SourceFile, p: &PipeFile, vehicle: &Vehicle) -> Result<Pipe, In
     Ok(Pipe { incline_rad, diameter_m: diameter_mm * 1e-3, rolling_resistance_coefficient, dry, wet })
 }
 
-fn drive(source: &SourceFile, d: &DriveFile) -> Result<(WheelMotor, f64), InputError> {
+fn drive(source: &SourceFile, d: &DriveFile, wheels_per_leg: u32) -> Result<(WheelMotor, f64), InputError> {
     let wpm = *d.wheels_per_motor.get_ref();
-    if !(1..=64).contains(&wpm) {
+    if !(1..=i64::from(wheels_per_leg)).contains(&wpm) {
         return Err(source.value_error(
             d.wheels_per_motor.span(),
             "drive.wheels_per_motor",
-            "expected a whole number of wheels, 1 to 64",
+            format!(
+                "expected a whole number of wheels, 1 to {wheels_per_leg}: a motor turns wheels of one leg (the \
+                 climb has one wheel spin per leg, and the model has {wheels_per_leg} wheels per leg)"
+            ),
         ));
     }
     let wheels = wpm as f64;

@@ -372,8 +372,9 @@ pub fn simulate(vehicle: &Vehicle, scenario: &ClimbScenario, sample_dt_s: Option
     let started = Clock::now();
     let mut t = 0.0;
     let mut k = 0u64;
+    let mut cmd = Commands::default();
     while t < t_end {
-        let cmd = state.update(&plant, controller, t, &y);
+        cmd = state.update(&plant, controller, t, &y);
         let t_next = ((k + 1) as f64 * period).min(t_end);
         if k == 0 {
             let r = row(&plant, 0.0, &y, &cmd, wet);
@@ -419,7 +420,7 @@ pub fn simulate(vehicle: &Vehicle, scenario: &ClimbScenario, sample_dt_s: Option
         k += 1;
     }
     if rows.last().is_some_and(|r| r[0] < t_end) {
-        let r = row(&plant, t_end, &y, &Commands::default(), wet);
+        let r = row(&plant, t_end, &y, &cmd, wet);
         rows.push(r);
     }
     let wall_time_s = started.elapsed().as_secs_f64();
