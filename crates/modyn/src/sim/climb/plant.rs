@@ -314,3 +314,43 @@ impl StiffSystem<STATE_LEN> for ClimbOde<'_> {
         STATE_LEN - 7
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::input::{builtin, climb_scenario};
+    use crate::samples::SplitMix64;
+
+    /// The ledger's rates close the energy balance exactly at any state: the audit's residual
+    /// is integration error alone.
+    #[test]
+    fn the_ledger_rates_balance_the_energy_rates_at_random_states() {
+        let robot = builtin::articulated_inspection();
+        for path in ["scenarios/climb-wet-feedback.toml", "scenarios/climb-vertical-fixed.toml"] {
+            let mut s = climb_scenario::parse(&builtin::climb(path), &robot).unwrap();
+            s.pipe.incline_rad = 0.4; // upper and lower legs loaded differently
+            let plant = Plant::new(&robot, &s);
+            let mut rng = SplitMix64(7);
+            for _ in 0..200 {
+                let mut y = SVector::<f64, STATE_LEN>::zeros();
+                y[0] = 2.0 * rng.sym();
+                y[1] = 0.3 * rng.sym();
+                for g in 0..GROUPS {
+                    y[2 + g] = 5.0 * rng.sym();
+                }
+                y[6] = 0.01 * rng.sym();
+                let cmd = Commands { wheel_torque_nm: 2.0 * rng.sym(), press_travel_m: 0.02 * rng.sym() };
+                let wet = rng.sym() > 0.0;
+                let f = plant.instant(&y, &cmd, wet).rates;
+                let spin: f64 = (0..GROUPS).map(|g| y[2 + g] * f[2 + g]).sum();
+                let kinetic = plant.mass_kg * y[1] * f[1] + plant.group_inertia_kg_m2 * spin;
+                let gravity = plant.mass_kg * plant.gravity_m_s2 * plant.sin_incline * f[0];
+                let spring = LEGS * plant.spring_stiffness_n_per_m * (plant.preload_compression_m + y[6]) * f[6];
+                let balance = f[7] + f[8] - (kinetic + gravity + spring + f[9] + f[10] + f[11]);
+                let scale = f[7].abs() + f[8].abs() + kinetic.abs() + gravity.abs() + f[9] + f[10] + f[11];
+                assert!(balance.abs() <= 1e-12 * scale, "{path}: {balance} of {scale} at {y}");
+                assert!(f[9] >= 0.0 && f[10] >= 0.0 && f[11] >= 0.0, "dissipation is never negative");
+            }
+        }
+    }
+}
