@@ -51,6 +51,14 @@ impl SlipCurve {
         self.peak * (self.shape * (slip_m_s / self.regularisation_velocity_m_s).atan()).sin()
     }
 
+    /// μ(s) and its slope dμ/ds = μ_p C cos(C atan(s/v_ε)) / (v_ε (1 + (s/v_ε)²)) [1, s/m].
+    #[inline]
+    pub fn mu_and_slope(&self, slip_m_s: f64) -> (f64, f64) {
+        let q = slip_m_s / self.regularisation_velocity_m_s;
+        let (sin, cos) = (self.shape * q.atan()).sin_cos();
+        (self.peak * sin, self.peak * self.shape * cos / (self.regularisation_velocity_m_s * (1.0 + q * q)))
+    }
+
     /// The slip velocity at the peak, s* = v_ε tan(π / (2C)) [m/s]; infinite when μ_k = μ_p.
     pub fn peak_slip_m_s(&self) -> f64 {
         if self.shape <= 1.0 {
@@ -80,6 +88,14 @@ mod tests {
         let tail: Vec<f64> = (1..50).map(|k| c.mu(s_star * (1.0 + k as f64))).collect();
         assert!(tail.windows(2).all(|w| w[1] < w[0]));
         assert_eq!(c.mu(0.0), 0.0);
+        // the slope against a central difference
+        for s in [-3e-3, 0.0, 2e-4, 1.3e-3, 0.05] {
+            let (mu, slope) = c.mu_and_slope(s);
+            let h = 1e-9;
+            let fd = (c.mu(s + h) - c.mu(s - h)) / (2.0 * h);
+            assert_eq!(mu, c.mu(s));
+            assert!((slope - fd).abs() < 1e-6 * slope.abs().max(1.0), "{s}: {slope} vs {fd}");
+        }
         // equal peak and sliding: monotone to the peak
         let flat = SlipCurve::new(0.5, 0.5, 1e-3);
         assert!(flat.peak_slip_m_s().is_infinite());

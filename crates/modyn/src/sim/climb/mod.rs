@@ -13,7 +13,7 @@
 //!   s = ω r − v, peaking at `friction_peak`, decaying to `friction_sliding`; a wet patch
 //!   switches the curve at `wet_from_m` (an event of the integration).
 //! - The integrator: the linearly implicit ROS34PW2 (`sim::integrator::rosenbrock`), since the
-//!   slip relaxes 10³–10⁴ times faster than the climb.
+//!   slip relaxes 10⁴–10⁵ times faster than the climb.
 //! - The controllers ([`controller`]), at `sample_rate_hz` with a zero-order hold.
 //! - The energy ledger: motor and press work, and slip, rolling and bearing dissipation, are
 //!   states of the ODE, so the audit W_m + W_p = ΔT + ΔV + D closes to the integration error.
@@ -75,6 +75,16 @@ impl WheelMotor {
         let hi = ts * (1.0 - omega_rad_s / w0).min(1.0);
         let lo = -ts * (1.0 + omega_rad_s / w0).min(1.0);
         command_nm.min(hi).max(lo)
+    }
+
+    /// d(limit_nm)/dω at a command and speed [N·m·s/rad]: −τ_s/ω₀ where the command is cut to
+    /// the sloped part of the line, 0 elsewhere.
+    #[inline]
+    pub fn limit_slope(&self, command_nm: f64, omega_rad_s: f64) -> f64 {
+        let (ts, w0) = (self.stall_torque_per_wheel_nm, self.no_load_speed_rad_s);
+        let hi = ts * (1.0 - omega_rad_s / w0).min(1.0);
+        let lo = -ts * (1.0 + omega_rad_s / w0).min(1.0);
+        if (command_nm >= hi && omega_rad_s > 0.0) || (command_nm <= lo && omega_rad_s < 0.0) { -ts / w0 } else { 0.0 }
     }
 
     /// Electrical power per wheel at torque τ and speed ω: τ ω plus the copper loss [W].

@@ -28,7 +28,7 @@
 //! ```
 //!
 //! τ_g is the commanded torque per wheel of a driven group, cut to the motor's torque–speed line
-//! (`Motor` below); undriven groups have τ_g = 0. Along any solution
+//! (`WheelMotor::limit_nm`); undriven groups have τ_g = 0. Along any solution
 //! W_m + W_p = ΔT + ΔV_g + ΔV_spring + D_s + D_r + D_d exactly, with T = ½ m v² + ½ Σ J_g ω_g²,
 //! V_g = m g sin γ x and V_spring = n_legs ½ k (x₀ + p)²: the energy audit.
 
@@ -36,7 +36,7 @@ use nalgebra::{SMatrix, SVector};
 
 use crate::model::Vehicle;
 use crate::sim::integrator::OdeSystem;
-use crate::sim::integrator::rosenbrock::{StiffSystem, forward_difference_jacobian};
+use crate::sim::integrator::rosenbrock::StiffSystem;
 use crate::sizing::traction::{ModuleContact, TractionConditions, TractionRobot, module_contacts};
 
 use super::friction::SlipCurve;
@@ -293,16 +293,78 @@ impl OdeSystem<STATE_LEN> for ClimbOde<'_> {
     }
 }
 
+impl Plant {
+    /// ∂f/∂y in closed form: the dynamic states' rows (x, v, ω_g, p) and the energy audit's
+    /// (W_m, W_p, D_s, D_r, D_d), so that the ledger is integrated as consistently as the
+    /// motion it accounts for; E_el's and S's rows are left 0, which a W-method allows (its
+    /// order holds for any matrix, and they feed back into nothing). ∂N/∂p is a difference of
+    /// the piecewise-linear split (exact on each piece).
+    pub fn jacobian(
+        &self,
+        y: &SVector<f64, STATE_LEN>,
+        cmd: &Commands,
+        wet: bool,
+    ) -> SMatrix<f64, STATE_LEN, STATE_LEN> {
+        let (v, p) = (y[1], y[6]);
+        let curve = self.curve(wet);
+        let (r, w, j) = (self.radius_m, self.wheels_per_leg, self.group_inertia_kg_m2);
+        let eps = curve.regularisation_velocity_m_s;
+        let normal = self.wheel_normals_n(p);
+        let dp = 1e-6;
+        let normal_up = self.wheel_normals_n(p + dp);
+        let mut jac = SMatrix::<f64, STATE_LEN, STATE_LEN>::zeros();
+        jac[(0, 1)] = 1.0;
+        for g in 0..GROUPS {
+            let (omega, n) = (y[2 + g], normal[g]);
+            let dn_dp = (normal_up[g] - n) / dp;
+            let (mu, slope) = curve.mu_and_slope(r * omega - v);
+            let u = r * omega;
+            let root = (u * u + eps * eps).sqrt();
+            let sigma = u / root;
+            let dsigma = eps * eps / (root * root * root);
+            // traction F = w μ n and rolling moment M = w C_rr n r σ
+            let (df_dv, df_dw, df_dp) = (-w * slope * n, w * slope * n * r, w * mu * dn_dp);
+            let (dm_dw, dm_dp) =
+                (w * self.rolling_resistance * n * r * r * dsigma, w * self.rolling_resistance * r * sigma * dn_dp);
+            let (tau, dtau) = if self.driven[g] {
+                (self.applied_torque_nm(cmd.wheel_torque_nm, omega), self.motor.limit_slope(cmd.wheel_torque_nm, omega))
+            } else {
+                (0.0, 0.0)
+            };
+            let (slip, f, m) = (r * omega - v, w * mu * n, w * self.rolling_resistance * n * r * sigma);
+            let b = w * self.bearing_damping_nms;
+            jac[(7, 2 + g)] = w * (dtau * omega + tau);
+            jac[(9, 1)] += df_dv * slip - f;
+            jac[(9, 2 + g)] = df_dw * slip + f * r;
+            jac[(9, 6)] += df_dp * slip;
+            jac[(10, 2 + g)] = dm_dw * omega + m;
+            jac[(10, 6)] += dm_dp * omega;
+            jac[(11, 2 + g)] = 2.0 * b * omega;
+            jac[(1, 1)] += df_dv / self.mass_kg;
+            jac[(1, 2 + g)] = df_dw / self.mass_kg;
+            jac[(1, 6)] += df_dp / self.mass_kg;
+            jac[(2 + g, 1)] = -r * df_dv / j;
+            jac[(2 + g, 2 + g)] = (w * dtau - r * df_dw - dm_dw - w * self.bearing_damping_nms) / j;
+            jac[(2 + g, 6)] = (-r * df_dp - dm_dp) / j;
+        }
+        let (u_max, t_a) = (self.actuator_max_rate_m_s, self.actuator_time_constant_s);
+        let th = ((cmd.press_travel_m - p) / (t_a * u_max)).tanh();
+        jac[(6, 6)] = -(1.0 - th * th) / t_a;
+        let spring = LEGS * self.spring_stiffness_n_per_m;
+        jac[(8, 6)] = spring * u_max * th + spring * (self.preload_compression_m + p) * jac[(6, 6)];
+        jac
+    }
+}
+
 impl StiffSystem<STATE_LEN> for ClimbOde<'_> {
-    /// Forward differences in v, ω_g and p only: nothing depends on x within a friction zone,
-    /// nor on the ledger's integrals.
+    /// The closed form of [`Plant::jacobian`].
     fn jacobian(
         &mut self,
-        t: f64,
+        _: f64,
         y: &SVector<f64, STATE_LEN>,
-        f: &SVector<f64, STATE_LEN>,
+        _: &SVector<f64, STATE_LEN>,
     ) -> SMatrix<f64, STATE_LEN, STATE_LEN> {
-        forward_difference_jacobian(self, t, y, f, 1..7)
+        self.plant.jacobian(y, &self.commands, self.wet)
     }
 
     fn autonomous(&self) -> bool {
@@ -350,6 +412,24 @@ mod tests {
                 let scale = f[7].abs() + f[8].abs() + kinetic.abs() + gravity.abs() + f[9] + f[10] + f[11];
                 assert!(balance.abs() <= 1e-12 * scale, "{path}: {balance} of {scale} at {y}");
                 assert!(f[9] >= 0.0 && f[10] >= 0.0 && f[11] >= 0.0, "dissipation is never negative");
+                // the closed-form Jacobian's dynamic block against central differences
+                let jac = plant.jacobian(&y, &cmd, wet);
+                for c in 1..7 {
+                    let h = 1e-7 * y[c].abs().max(1e-3);
+                    let (mut yp, mut ym) = (y, y);
+                    yp[c] += h;
+                    ym[c] -= h;
+                    let fd = (plant.instant(&yp, &cmd, wet).rates - plant.instant(&ym, &cmd, wet).rates) / (2.0 * h);
+                    for row in 0..12 {
+                        let scale = fd[row].abs().max(1.0);
+                        assert!(
+                            (jac[(row, c)] - fd[row]).abs() < 1e-4 * scale,
+                            "{path} ∂f{row}/∂y{c}: {} vs {}",
+                            jac[(row, c)],
+                            fd[row]
+                        );
+                    }
+                }
             }
         }
     }

@@ -17,7 +17,7 @@
 //! the explicit methods' ([`super::step_control`]) with the exponent 1/3 of the embedded order 2.
 //!
 //! Written for `sim::climb`, whose regularised friction law makes the slip velocity relax
-//! 10³–10⁴ times faster than the climb itself.
+//! 10⁴–10⁵ times faster than the climb itself.
 
 use nalgebra::{SMatrix, SVector};
 
