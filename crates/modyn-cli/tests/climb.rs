@@ -47,7 +47,8 @@ fn climb_json_leads_with_the_summary_and_the_audit() {
     }
     assert!(audit["max_relative_residual"].as_f64().unwrap() < 1e-6);
     assert_eq!(doc["series"]["t_s"].as_array().unwrap().len(), 21);
-    assert_eq!(doc["scenario"]["controller"]["kind"]["kind"], "force-feedback");
+    assert_eq!(doc["scenario"]["controller"]["kind"], "force-feedback");
+    assert_eq!(doc["scenario"]["controller"]["assumed_friction"], 0.5);
 }
 
 #[test]

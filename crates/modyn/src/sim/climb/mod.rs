@@ -159,7 +159,8 @@ impl ControllerKind {
 /// The controller (`[controller]`).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct ClimbController {
-    /// Which.
+    /// Which (serialised as the table's `kind` and, for force feedback, its keys beside it).
+    #[serde(flatten)]
     pub kind: ControllerKind,
     /// Sample rate [Hz].
     pub sample_rate_hz: f64,
