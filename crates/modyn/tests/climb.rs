@@ -209,3 +209,21 @@ fn force_feedback_beats_the_fixed_preload_as_the_docs_state() {
     let docs = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/climbing.md")).unwrap();
     assert!(docs.contains(&rendered), "docs/climbing.md's table is stale; it should read:\n{rendered}");
 }
+
+/// The sensors' noise comes from the scenario's seed: the same seed gives the same run bit for
+/// bit, another seed another run (the noise reaches the press), with the same outcome.
+#[test]
+fn the_noise_is_seeded() {
+    let base = with(&text("scenarios/climb-wet-feedback.toml"), "t_end_s", "13.0");
+    let a = run(&parse("a.toml", &base).unwrap(), 0.5);
+    let b = run(&parse("b.toml", &base).unwrap(), 0.5);
+    assert_eq!(a.rows, b.rows);
+    let c = run(&parse("c.toml", &with(&base, "seed", "2")).unwrap(), 0.5);
+    assert_ne!(a.rows, c.rows);
+    assert!(
+        (a.summary.climbed_m - c.summary.climbed_m).abs() < 0.02,
+        "{} vs {}",
+        a.summary.climbed_m,
+        c.summary.climbed_m
+    );
+}
