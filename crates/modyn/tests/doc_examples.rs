@@ -49,7 +49,10 @@ fn every_toml_example_in_the_format_reference_is_accepted() {
     let traction = find("[wall_press]");
     let with_traction = vehicle("vehicle with traction", &format!("{vehicle_text}\n{traction}"));
     assert!(with_traction.wall_press.is_some() && with_traction.traction.is_some());
-    read += 2;
+    assert!(with_traction.press_design.is_some(), "the [press_design] example sits with [wall_press]");
+    let joint = find("[joint]");
+    assert!(vehicle("vehicle with a joint", &format!("{vehicle_text}\n{joint}")).joint.is_some());
+    read += 3;
 
     // the chain, then each drive table on a module of the kind it is for
     let chain_text = find("kind = \"chain\"");
