@@ -148,8 +148,8 @@ fn catalogue_doubts_go_to_check_and_to_the_motors_shown() {
     let o = modyn(&["check", "--catalogue", "catalogues/motors.toml"]);
     let (out, err) = text(&o);
     assert_eq!(o.status.code(), Some(0), "{err}");
-    assert!(out.contains("motor catalogue") && out.contains("2 with figures that disagree"), "{out}");
-    assert_eq!(err.matches("warning:").count(), 2, "{err}");
+    assert!(out.contains("motor catalogue") && out.contains("3 with figures that disagree"), "{out}");
+    assert_eq!(err.matches("warning:").count(), 3, "{err}");
     let o = modyn(&["size", DEMINING]);
     let (out, err) = text(&o);
     assert_eq!(err, "", "no warnings on a plain run");
