@@ -171,20 +171,10 @@ fn bad_input_names_its_file_line_and_key() {
 
 /// The four shipped climbs, as docs/climbing.md's table prints them.
 fn table() -> (String, [ClimbSummary; 4]) {
-    let names = ["climb-vertical-fixed", "climb-vertical-feedback", "climb-wet-fixed", "climb-wet-feedback"];
+    let names = modyn::report::climb::COMPARED;
     let robot = builtin::articulated_inspection();
     let summaries = names.map(|n| simulate(&robot, &shipped(&format!("scenarios/{n}.toml")), None).unwrap().summary);
-    let mut out = String::from(
-        "| scenario | climbed [m] | slip distance [m] | energy per metre [J/m] | peak press per leg [N] | peak torque per wheel [N·m] |\n\
-         |---|---|---|---|---|---|\n",
-    );
-    for (n, s) in names.iter().zip(&summaries) {
-        out += &format!(
-            "| {n} | {:.3} | {:.4} | {:.1} | {:.1} | {:.3} |\n",
-            s.climbed_m, s.slip_distance_m, s.energy_per_metre_j_m, s.peak_normal_force_n, s.peak_wheel_torque_nm
-        );
-    }
-    (out, summaries)
+    (modyn::report::climb::comparison_table(&names, &summaries), summaries)
 }
 
 /// docs/climbing.md's comparison: force feedback beats the fixed preload on two of slip

@@ -65,3 +65,79 @@ pub fn climb_summary(scenario: &ClimbScenario, run: &ClimbRun) -> String {
         s.energy_audit.max_relative_residual
     )
 }
+
+/// The shipped climbs the report compares, fixed preload beside force feedback in each pipe.
+pub const COMPARED: [&str; 4] =
+    ["climb-vertical-fixed", "climb-vertical-feedback", "climb-wet-fixed", "climb-wet-feedback"];
+
+/// The comparison as a Markdown table, one row per named climb (docs/climbing.md quotes it).
+pub fn comparison_table(names: &[&str], summaries: &[crate::sim::climb::ClimbSummary]) -> String {
+    let mut out = String::from(
+        "| scenario | climbed [m] | slip distance [m] | energy per metre [J/m] | peak press per leg [N] | peak torque per wheel [N·m] |\n\
+         |---|---|---|---|---|---|\n",
+    );
+    for (n, s) in names.iter().zip(summaries) {
+        out += &format!(
+            "| {n} | {:.3} | {:.4} | {:.1} | {:.1} | {:.3} |\n",
+            s.climbed_m, s.slip_distance_m, s.energy_per_metre_j_m, s.peak_normal_force_n, s.peak_wheel_torque_nm
+        );
+    }
+    out
+}
+
+/// The report's climbing comparison: the four shipped climbs, the table, and per pipe a figure
+/// of distance climbed, press per leg, slip velocity and electrical energy against time, fixed beside feedback
+/// (`climb-vertical.svg`, `climb-wet.svg`).
+pub fn section(dir: &std::path::Path, vehicle: &Vehicle) -> Result<String, super::vehicle::ReportError> {
+    use super::plot::{Figure, Panel, Series, write_svg_and_png};
+    use super::vehicle::ReportError;
+    let mut runs = Vec::with_capacity(COMPARED.len());
+    for name in COMPARED {
+        let source = crate::input::builtin::climb(&format!("scenarios/{name}.toml"));
+        let scenario = crate::input::climb_scenario::parse(&source, vehicle)?;
+        let run = crate::sim::climb::simulate(vehicle, &scenario, None)
+            .map_err(|e| ReportError::Task(format!("{name}: {e}")))?;
+        runs.push(run);
+    }
+    let summaries: Vec<_> = runs.iter().map(|r| r.summary.clone()).collect();
+    let mut md = format!(
+        "### Climbing with slip: fixed preload against force feedback (section 7)\n\n\
+         The longitudinal climb of `sim::climb` (docs/climbing.md: regularised friction, the press's lead screw, \
+         the motors' torque-speed line, a Rosenbrock integrator) on the shipped scenarios `scenarios/climb-*.toml`: \
+         a dry vertical pipe, and one whose friction drops from 1 m on (a wet patch).\n\n{}\n\
+         ![climb-vertical.svg](climb-vertical.svg)\n\n![climb-wet.svg](climb-wet.svg)\n\n",
+        comparison_table(&COMPARED, &summaries)
+    );
+    for (pipe, pair) in [("vertical", [0, 1]), ("wet", [2, 3])] {
+        let cols = |k: usize, name: &str| (runs[k].column("t_s"), runs[k].column(name));
+        let (fixed, feedback) = (pair[0], pair[1]);
+        let panels_of = [
+            ("distance climbed", "position_m", "position along the pipe [m]"),
+            ("press per leg", "normal_force_n", "force per leg [N]"),
+            ("slip velocity ω r − v of the wheels", "slip_velocity_m_s", "slip velocity [m/s]"),
+            ("electrical energy drawn", "energy_j", "energy [J]"),
+        ];
+        let data: Vec<[(Vec<f64>, Vec<f64>); 2]> =
+            panels_of.iter().map(|(_, c, _)| [cols(fixed, c), cols(feedback, c)]).collect();
+        let panels = panels_of
+            .iter()
+            .zip(&data)
+            .map(|((title, _, y_label), [f, b])| Panel {
+                title,
+                x_label: "time [s]",
+                y_label,
+                series: vec![
+                    Series { label: "fixed preload", x: &f.0, y: &f.1 },
+                    Series { label: "force feedback", x: &b.0, y: &b.1 },
+                ],
+                equal_axes: false,
+            })
+            .collect();
+        let figure = Figure { panels, width_px: 900, panel_height_px: 280 };
+        write_svg_and_png(&dir.join(format!("climb-{pipe}.svg")), &figure)?;
+    }
+    md += "Force feedback presses less in the dry pipe for the same climb, and on the wet patch raises the press \
+           until the wheels grip again and climbs on, where the fixed preload stalls at the wet edge \
+           (docs/climbing.md has the reading of each figure).\n\n";
+    Ok(md)
+}

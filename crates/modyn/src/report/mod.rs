@@ -36,6 +36,7 @@ pub fn write_report(dir: &Path, vehicle: &Vehicle) -> Result<PathBuf, vehicle::R
     md += &vehicle::cases_section(dir, vehicle)?;
     md += &traction::section(dir, vehicle)?;
     md += &press::section(dir, vehicle)?;
+    md += &climb::section(dir, vehicle)?;
     let trttr = crate::input::builtin::trttr_demining();
     md += &paper000::section(dir, &trttr)?;
     let catalogue = crate::input::builtin::catalogue();
