@@ -99,7 +99,7 @@ pub fn section(dir: &std::path::Path, vehicle: &Vehicle) -> Result<String, super
             .map_err(|e| ReportError::Task(format!("{name}: {e}")))?;
         runs.push(run);
     }
-    let summaries: Vec<_> = runs.iter().map(|r| r.summary.clone()).collect();
+    let summaries: Vec<_> = runs.iter().map(|r| r.summary).collect();
     let mut md = format!(
         "### Climbing with slip: fixed preload against force feedback (section 7)\n\n\
          The longitudinal climb of `sim::climb` (docs/climbing.md: regularised friction, the press's lead screw, \
