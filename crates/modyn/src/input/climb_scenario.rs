@@ -44,7 +44,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::source::{InputError, LoadError, SourceFile};
-use super::values::{Expect, checked, number};
+use super::values::{Expect, bounded, checked};
 use crate::model::{DrivenWheels, Vehicle};
 use crate::sim::climb::friction::SlipCurve;
 use crate::sim::climb::{
@@ -144,18 +144,6 @@ pub fn is_climb(text: &str) -> bool {
 pub fn load(path: &Path, vehicle: &Vehicle) -> Result<ClimbScenario, LoadError> {
     let source = SourceFile::load(path)?;
     Ok(parse(&source, vehicle)?)
-}
-
-/// A number for which `ok` holds, else an error expecting `expected`.
-fn bounded(
-    source: &SourceFile,
-    key: &str,
-    value: &Spanned<f64>,
-    ok: impl Fn(f64) -> bool,
-    expected: &str,
-) -> Result<f64, InputError> {
-    let v = number(source, key, "number", value)?;
-    if ok(v) { Ok(v) } else { Err(source.value_error(value.span(), key, format!("expected {expected}"))) }
 }
 
 /// Validates a climb scenario from its text, for `vehicle` (which must have a `[wall_press]`).

@@ -5,7 +5,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::source::{InputError, SourceFile};
-use super::values::{Expect, checked};
+use super::values::{Expect, bounded, checked};
 use crate::model::{DrivenWheels, JointSetup, PressDesignSetup, TractionSetup, WallPress};
 
 /// `[wall_press]` as written.
@@ -103,18 +103,6 @@ pub(crate) fn press_design(source: &SourceFile, file: &PressDesignFile) -> Resul
             .map(|v| positive("press_motor_torque_nm", "torque [N·m]", v))
             .transpose()?,
     })
-}
-
-/// A finite number for which `ok` holds; otherwise an error expecting `expected`.
-fn bounded(
-    source: &SourceFile,
-    key: &str,
-    value: &Spanned<f64>,
-    ok: impl Fn(f64) -> bool,
-    expected: &str,
-) -> Result<f64, InputError> {
-    let v = super::values::number(source, key, "number", value)?;
-    if ok(v) { Ok(v) } else { Err(source.value_error(value.span(), key, format!("expected {expected}"))) }
 }
 
 /// An angle strictly between 0° and 90°, in radians.

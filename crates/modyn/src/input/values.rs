@@ -57,3 +57,15 @@ pub(crate) fn checked(
 pub(crate) fn file_stem(source: &SourceFile, fallback: &str) -> String {
     source.path.file_stem().map_or_else(|| fallback.into(), |s| s.to_string_lossy().into_owned())
 }
+
+/// A finite number for which `ok` holds; otherwise an error expecting `expected`.
+pub(crate) fn bounded(
+    source: &SourceFile,
+    key: &str,
+    value: &Spanned<f64>,
+    ok: impl Fn(f64) -> bool,
+    expected: &str,
+) -> Result<f64, InputError> {
+    let v = number(source, key, "number", value)?;
+    if ok(v) { Ok(v) } else { Err(source.value_error(value.span(), key, format!("expected {expected}"))) }
+}

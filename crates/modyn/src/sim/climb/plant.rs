@@ -414,8 +414,11 @@ mod tests {
                 assert!(f[9] >= 0.0 && f[10] >= 0.0 && f[11] >= 0.0, "dissipation is never negative");
                 // the closed-form Jacobian's dynamic block against central differences
                 let jac = plant.jacobian(&y, &cmd, wet);
+                // h = 1e-7 max(|y|, 0.1): round-off ε |f| / h stays ~1e-6 for rates of ~100 (a
+                // floor of 1e-3 let h fall to 1e-10 m/s at a slow state, and round-off to 2e-4),
+                // and the truncation (h / v_reg)² ~ 1e-8 against the slip curve's 0.2 mm/s scale
                 for c in 1..7 {
-                    let h = 1e-7 * y[c].abs().max(1e-3);
+                    let h = 1e-7 * y[c].abs().max(0.1);
                     let (mut yp, mut ym) = (y, y);
                     yp[c] += h;
                     ym[c] -= h;
