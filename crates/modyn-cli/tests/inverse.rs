@@ -11,11 +11,11 @@ use std::path::PathBuf;
 use modyn::dynamics::chain::{Workspace, rnea};
 use modyn::input::SourceFile;
 use modyn::input::builtin;
+use modyn::math::sampling::SamplingError;
 use modyn::model::Chain;
 use modyn::model::ChainModel;
 use modyn::motion::inverse::{InverseError, InverseRun, TaskForces, inverse};
 use modyn::motion::laws::Task;
-use modyn::sim::sampling::SamplingError;
 
 const G: f64 = 9.81;
 

@@ -3,10 +3,10 @@
 //! force to the bit, and a lossless gearbox of ratio i divides it by i (to rounding).
 
 use modyn::input::builtin::{TASKS, chain, task};
+use modyn::math::sampling::DEFAULT_SAMPLE_DT_S;
 use modyn::model::ChainModel;
 use modyn::model::drive::Drive;
 use modyn::motion::inverse::inverse;
-use modyn::sim::sampling::DEFAULT_SAMPLE_DT_S;
 use modyn::sizing::chain::drives_along;
 use modyn::sizing::selection::Limits;
 

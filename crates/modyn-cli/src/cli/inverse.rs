@@ -6,11 +6,11 @@ use std::path::PathBuf;
 use clap::ValueEnum;
 
 use super::UserError;
+use modyn::math::sampling::DEFAULT_SAMPLE_DT_S;
 use modyn::model::ChainModel;
 use modyn::model::Model;
 use modyn::motion::inverse::inverse;
 use modyn::report::inverse::{plot_paths, run_csv, run_json, summary_text, write_plots};
-use modyn::sim::sampling::DEFAULT_SAMPLE_DT_S;
 
 /// Output format of `modyn inverse`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

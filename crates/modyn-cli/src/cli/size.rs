@@ -4,10 +4,10 @@
 use std::path::PathBuf;
 
 use super::{TextOrJson, UserError};
+use modyn::math::sampling::DEFAULT_SAMPLE_DT_S;
 use modyn::model::{ChainModel, Model};
 use modyn::motion::inverse::inverse;
 use modyn::report::sizing::{chain_json, chain_text, vehicle_shortfalls, wheel_motor_json, wheel_motor_text};
-use modyn::sim::sampling::DEFAULT_SAMPLE_DT_S;
 use modyn::sizing::chain::size_chain;
 use modyn::sizing::joint_pitch::size_joint_pitch;
 use modyn::sizing::selection::Limits;

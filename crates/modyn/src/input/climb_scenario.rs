@@ -45,13 +45,13 @@ use toml::Spanned;
 
 use super::source::{InputError, LoadError, SourceFile};
 use super::values::{Expect, bounded, checked};
+use crate::math::sampling::DEFAULT_SAMPLE_DT_S;
 use crate::model::{DrivenWheels, Vehicle};
 use crate::sim::climb::friction::SlipCurve;
 use crate::sim::climb::{
     ClimbController, ClimbScenario, ControllerKind, ForceFeedback, Pipe, PressActuator, WheelMotor,
 };
 use crate::sim::integrator::Tolerances;
-use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -53,11 +53,11 @@ use toml::Spanned;
 
 use super::source::{InputError, LoadError, SourceFile};
 use super::values::{Expect, checked, number};
+use crate::math::sampling::DEFAULT_SAMPLE_DT_S;
 use crate::model::{Chain, Vehicle};
 use crate::sim::chain::{ChainScenario, MAX_MODULES};
 use crate::sim::inputs::Program;
 use crate::sim::integrator::{Method, Tolerances};
-use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
 use crate::sim::scenario::{Initial, Inputs, Scenario};
 
 #[derive(Deserialize)]

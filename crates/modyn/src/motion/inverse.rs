@@ -42,8 +42,8 @@ use crate::model::{Chain, ChainModel, JointKind};
 use crate::symbolic::tape::{InverseTape, LANES};
 
 use super::laws::{Task, TaskProfile};
-use crate::sim::run::EnergyAudit;
-use crate::sim::sampling::{SampleGrid, SamplingError, sample_capacity};
+use crate::math::energy_audit::EnergyAudit;
+use crate::math::sampling::{SampleGrid, SamplingError, sample_capacity};
 
 /// Quadrature pieces are at most `duration_s / MIN_PIECES` long.
 pub const MIN_PIECES: usize = 200;

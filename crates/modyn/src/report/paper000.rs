@@ -11,10 +11,10 @@ use super::inverse::{plot_paths, write_plots};
 use super::vehicle::ReportError;
 use crate::input::SourceFile;
 use crate::input::builtin::TASKS;
+use crate::math::sampling::DEFAULT_SAMPLE_DT_S;
 use crate::model::{Chain, ChainModel, JointKind};
 use crate::motion::inverse::inverse;
 use crate::papers::seed000::beside_exact;
-use crate::sim::sampling::DEFAULT_SAMPLE_DT_S;
 
 /// The report's inverse-dynamics part: the two shipped TRTTR tasks (all modules together, as
 /// eq 23 assumes, and one after another), their force and power plots in `dir`, and a table of

@@ -14,8 +14,8 @@ use super::integrator::{
     DenseOutput, Ending, IntegrationError, Integrator, Method, NoEvent, OdeSystem, Solver, Tolerances,
 };
 use super::run::Run;
-use super::sampling::{SampleGrid, SamplingError, sample_capacity};
 use crate::dynamics::chain::{Workspace, forward, kinetic_energy, potential_energy};
+use crate::math::sampling::{SampleGrid, SamplingError, sample_capacity};
 use crate::model::ChainModel;
 
 /// The longest chain [`simulate`] takes.

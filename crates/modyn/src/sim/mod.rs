@@ -6,6 +6,5 @@ pub mod climb;
 pub mod inputs;
 pub mod integrator;
 pub mod run;
-pub mod sampling;
 pub mod scenario;
 pub mod vehicle;

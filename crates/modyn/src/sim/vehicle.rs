@@ -14,9 +14,9 @@ use nalgebra::{SVector, Vector2};
 
 use super::integrator::{DenseOutput, Ending, Event, IntegrationError, Integrator, OdeSystem, Solver, Stats};
 use super::run::Run;
-use super::sampling::{SampleGrid, SamplingError, sample_capacity};
 use super::scenario::Scenario;
 use crate::dynamics::vehicle::BodySpeeds;
+use crate::math::sampling::{SampleGrid, SamplingError, sample_capacity};
 use crate::model::{SINGULARITY_MARGIN, Vehicle};
 
 /// Length of the simulation state.

@@ -26,10 +26,10 @@ use std::time::Instant as Clock;
 
 use nalgebra::SVector;
 
+use crate::math::sampling::{SampleGrid, SamplingError, sample_capacity};
 use crate::model::{DrivenWheels, Vehicle, WallPress};
 use crate::sim::integrator::rosenbrock::Rosenbrock;
 use crate::sim::integrator::{DenseOutput, Ending, Event, IntegrationError, Stats, Tolerances};
-use crate::sim::sampling::{SampleGrid, SamplingError, sample_capacity};
 
 use controller::ControllerState;
 use friction::SlipCurve;
