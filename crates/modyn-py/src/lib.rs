@@ -55,11 +55,20 @@ fn load_error(py: Python<'_>, e: LoadError) -> PyErr {
 #[pyclass(module = "modyn", name = "ChainModel", frozen)]
 struct PyChainModel {
     model: modyn::model::ChainModel,
+    /// The single-state calls' workspace, reused: a fresh one per call cost 0.43 µs of a
+    /// 1.44 µs call (1444 → 1007 ns, bench/python_calls.py). The batch makes its own, one per worker.
+    workspace: std::sync::Mutex<Workspace>,
     name: String,
     coordinates: Vec<String>,
 }
 
 impl PyChainModel {
+    /// The reused workspace (a poisoned lock only means an earlier call panicked mid-way; the
+    /// workspace holds no state between calls, so it is taken as it is).
+    fn workspace(&self) -> std::sync::MutexGuard<'_, Workspace> {
+        self.workspace.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
     fn check(&self, what: &str, x: &[f64]) -> PyResult<()> {
         let n = self.model.dof();
         if x.len() != n {
@@ -127,7 +136,7 @@ impl PyChainModel {
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let q = q.as_slice()?;
         self.check("q", q)?;
-        let mut ws = Workspace::new(&self.model);
+        let mut ws = self.workspace();
         let m = crba(&self.model, &mut ws, q);
         let rows: Vec<Vec<f64>> = (0..m.nrows()).map(|i| m.row(i).iter().copied().collect()).collect();
         Ok(PyArray2::from_vec2(py, &rows)?)
@@ -143,7 +152,7 @@ impl PyChainModel {
         let (q, qd) = (q.as_slice()?, qd.as_slice()?);
         self.check("q", q)?;
         self.check("qd", qd)?;
-        let mut ws = Workspace::new(&self.model);
+        let mut ws = self.workspace();
         let c = coriolis_matrix(&self.model, &mut ws, q, qd);
         let rows: Vec<Vec<f64>> = (0..c.nrows()).map(|i| c.row(i).iter().copied().collect()).collect();
         Ok(PyArray2::from_vec2(py, &rows)?)
@@ -157,7 +166,7 @@ impl PyChainModel {
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let q = q.as_slice()?;
         self.check("q", q)?;
-        let mut ws = Workspace::new(&self.model);
+        let mut ws = self.workspace();
         Ok(gravity(&self.model, &mut ws, q).as_slice().to_vec().into_pyarray(py))
     }
 
@@ -171,7 +180,7 @@ impl PyChainModel {
         let (q, qd) = (q.as_slice()?, qd.as_slice()?);
         self.check("q", q)?;
         self.check("qd", qd)?;
-        let mut ws = Workspace::new(&self.model);
+        let mut ws = self.workspace();
         Ok(bias(&self.model, &mut ws, q, qd).as_slice().to_vec().into_pyarray(py))
     }
 
@@ -187,7 +196,7 @@ impl PyChainModel {
         self.check("q", q)?;
         self.check("qd", qd)?;
         self.check("qdd", qdd)?;
-        let mut ws = Workspace::new(&self.model);
+        let mut ws = self.workspace();
         Ok(rnea(&self.model, &mut ws, q, qd, qdd).as_slice().to_vec().into_pyarray(py))
     }
 
@@ -203,7 +212,7 @@ impl PyChainModel {
         self.check("q", q)?;
         self.check("qd", qd)?;
         self.check("tau", tau)?;
-        let mut ws = Workspace::new(&self.model);
+        let mut ws = self.workspace();
         let qdd = forward(&self.model, &mut ws, q, qd, tau).map_err(|e| PyValueError::new_err(e.to_string()))?;
         Ok(qdd.as_slice().to_vec().into_pyarray(py))
     }
@@ -250,11 +259,15 @@ impl PyChainModel {
 fn load(py: Python<'_>, path: std::path::PathBuf) -> PyResult<PyChainModel> {
     let (model, _warnings) = modyn::input::model::load(&path).map_err(|e| load_error(py, e))?;
     match model {
-        Model::Chain(chain) => Ok(PyChainModel {
-            model: modyn::model::ChainModel::compile(&chain),
-            name: chain.name.clone(),
-            coordinates: chain.coordinate_names().iter().map(|s| s.to_string()).collect(),
-        }),
+        Model::Chain(chain) => {
+            let model = modyn::model::ChainModel::compile(&chain);
+            Ok(PyChainModel {
+                workspace: std::sync::Mutex::new(Workspace::new(&model)),
+                model,
+                name: chain.name.clone(),
+                coordinates: chain.coordinate_names().iter().map(|s| s.to_string()).collect(),
+            })
+        }
         Model::Vehicle(v) => Err(PyTypeError::new_err(format!(
             "{}: `{}` is a center-articulated vehicle; modyn's Python package wraps serial chains so far",
             path.display(),
