@@ -51,6 +51,12 @@ fn load_error(py: Python<'_>, e: LoadError) -> PyErr {
     err
 }
 
+/// `m` as an (n, n) numpy array, row by row.
+fn matrix<'py>(py: Python<'py>, m: &nalgebra::DMatrix<f64>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let rows: Vec<Vec<f64>> = m.row_iter().map(|r| r.iter().copied().collect()).collect();
+    Ok(PyArray2::from_vec2(py, &rows)?)
+}
+
 /// A serial chain, compiled once: its dynamics on numpy arrays.
 #[pyclass(module = "modyn", name = "ChainModel", frozen)]
 struct PyChainModel {
@@ -138,8 +144,7 @@ impl PyChainModel {
         self.check("q", q)?;
         let mut ws = self.workspace();
         let m = crba(&self.model, &mut ws, q);
-        let rows: Vec<Vec<f64>> = (0..m.nrows()).map(|i| m.row(i).iter().copied().collect()).collect();
-        Ok(PyArray2::from_vec2(py, &rows)?)
+        matrix(py, m)
     }
 
     /// C(q, q̇): the Coriolis matrix with C q̇ the velocity terms and Ṁ − 2C skew, (n, n).
@@ -154,8 +159,7 @@ impl PyChainModel {
         self.check("qd", qd)?;
         let mut ws = self.workspace();
         let c = coriolis_matrix(&self.model, &mut ws, q, qd);
-        let rows: Vec<Vec<f64>> = (0..c.nrows()).map(|i| c.row(i).iter().copied().collect()).collect();
-        Ok(PyArray2::from_vec2(py, &rows)?)
+        matrix(py, c)
     }
 
     /// g(q): the generalized gravity forces, (n,).

@@ -277,18 +277,23 @@ pub fn loads_in_order(
             });
             append_split(&mut ev, j, &values, p.piece, &mut s.roots, &mut d.quadrature);
         }
-        let q = &d.quadrature;
-        let peak = |f: fn(&LoadNode) -> f64| q.iter().map(|n| f(n).abs()).fold(0.0, f64::max);
-        d.summary = ModuleSummary {
-            peak_abs_force: peak(|n| n.force),
-            rms_force: root_mean_square(q.iter().map(|n| (n.node.weight_s, n.force)), nodes.duration_s),
-            peak_abs_speed: peak(|n| n.speed),
-            peak_abs_power_w: peak(LoadNode::power_w),
-            positive_work_j: integral(q.iter().map(|n| (n.node.weight_s, n.power_w().max(0.0)))),
-            net_work_j: integral(q.iter().map(|n| (n.node.weight_s, n.power_w()))),
-        };
+        d.summary = summary_of(&d.quadrature, nodes.duration_s);
     }
     Ok(())
+}
+
+/// A drive's totals from its quadrature nodes over a task of `duration_s`: peaks, RMS force,
+/// positive and net work (the same integrals as `motion::inverse`).
+fn summary_of(quadrature: &[LoadNode], duration_s: f64) -> ModuleSummary {
+    let peak = |f: fn(&LoadNode) -> f64| quadrature.iter().map(|n| f(n).abs()).fold(0.0, f64::max);
+    ModuleSummary {
+        peak_abs_force: peak(|n| n.force),
+        rms_force: root_mean_square(quadrature.iter().map(|n| (n.node.weight_s, n.force)), duration_s),
+        peak_abs_speed: peak(|n| n.speed),
+        peak_abs_power_w: peak(LoadNode::power_w),
+        positive_work_j: integral(quadrature.iter().map(|n| (n.node.weight_s, n.power_w().max(0.0)))),
+        net_work_j: integral(quadrature.iter().map(|n| (n.node.weight_s, n.power_w()))),
+    }
 }
 
 #[cfg(test)]
@@ -369,16 +374,7 @@ mod tests {
             }
         }
         for d in &mut drives {
-            let q = &d.quadrature;
-            let peak = |f: fn(&LoadNode) -> f64| q.iter().map(|n| f(n).abs()).fold(0.0, f64::max);
-            d.summary = ModuleSummary {
-                peak_abs_force: peak(|n| n.force),
-                rms_force: root_mean_square(q.iter().map(|n| (n.node.weight_s, n.force)), nodes.duration_s),
-                peak_abs_speed: peak(|n| n.speed),
-                peak_abs_power_w: peak(LoadNode::power_w),
-                positive_work_j: integral(q.iter().map(|n| (n.node.weight_s, n.power_w().max(0.0)))),
-                net_work_j: integral(q.iter().map(|n| (n.node.weight_s, n.power_w()))),
-            };
+            d.summary = summary_of(&d.quadrature, nodes.duration_s);
         }
         drives
     }
